@@ -18,11 +18,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(METIS REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# IOXML for the frames (src/io); the rest for `pdamp render` (viz/). No VTK HDF5 modules: they are
+find_package(Threads REQUIRED)
+# IOXML for the frames (src/io); the rest for `pdamp render` and the plots (viz/). No VTK HDF5 modules: they are
 # built against the MPI HDF5 (environment.md).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser
              FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingAnnotation
-             RenderingFreeType IOImage)
+             RenderingFreeType IOImage ChartsCore ViewsContext2D RenderingContext2D
+             RenderingContextOpenGL2)
 find_package(X11 REQUIRED)
 if(PDAMP_MPI)
   set(MPI_CXX_SKIP_MPICXX ON)

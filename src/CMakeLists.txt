@@ -27,7 +27,18 @@ add_library(pdamp_io STATIC ${io_sources})
 target_link_libraries(pdamp_io PUBLIC pdamp_solver
                       PRIVATE pdamp_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5)
 
-add_executable(pdamp app/main.cpp app/command_line.cpp app/run_command.cpp app/progress.cpp)
+# Post-processing of a run's outputs (FRF, ring-down): signals in, damping numbers out.
+file(GLOB analysis_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+add_library(pdamp_analysis STATIC ${analysis_sources})
+target_link_libraries(pdamp_analysis PUBLIC pdamp_core PRIVATE pdamp_warnings)
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(pdamp ${app_sources})
 target_compile_definitions(pdamp PRIVATE PDAMP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pdamp PRIVATE pdamp_io pdamp_viz pdamp_warnings)
+target_link_libraries(pdamp PRIVATE pdamp_io pdamp_analysis pdamp_viz pdamp_warnings Threads::Threads)
+# `pdamp batch` shares its rows among MPI ranks when built with MPI.
+if(PDAMP_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(pdamp PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(pdamp PRIVATE PDAMP_HAVE_MPI=1)
+endif()
 set_target_properties(pdamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,7 +7,7 @@ list(FILTER test_sources EXCLUDE REGEX "/unit/viz/")
 add_executable(unit_tests ${test_sources})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # VTK's XML reader reads the frames back, the HDF5 C API results.h5 (tests/unit/io).
-target_link_libraries(unit_tests PRIVATE pdamp_io Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
+target_link_libraries(unit_tests PRIVATE pdamp_io pdamp_analysis Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(unit_tests PRIVATE
   PDAMP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -22,7 +22,7 @@ file(GLOB_RECURSE render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 if(render_test_sources)
   add_executable(render_tests ${render_test_sources})
   target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(render_tests PRIVATE Catch2::Catch2WithMain pdamp_warnings
+  target_link_libraries(render_tests PRIVATE pdamp_viz Catch2::Catch2WithMain pdamp_warnings
                         VTK::CommonCore VTK::CommonDataModel VTK::IOImage)
   target_compile_definitions(render_tests PRIVATE
     PDAMP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
