@@ -28,14 +28,14 @@ target_link_libraries(pdamp_io PUBLIC pdamp_solver
                       PRIVATE pdamp_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5)
 
 # Post-processing of a run's outputs (FRF, ring-down): signals in, damping numbers out.
-file(GLOB analysis_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
-add_library(pdamp_analysis STATIC ${analysis_sources})
-target_link_libraries(pdamp_analysis PUBLIC pdamp_core PRIVATE pdamp_warnings)
+file(GLOB post_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
+add_library(pdamp_post STATIC ${post_sources})
+target_link_libraries(pdamp_post PUBLIC pdamp_core PRIVATE pdamp_warnings)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(pdamp ${app_sources})
 target_compile_definitions(pdamp PRIVATE PDAMP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pdamp PRIVATE pdamp_io pdamp_analysis pdamp_viz pdamp_warnings Threads::Threads)
+target_link_libraries(pdamp PRIVATE pdamp_io pdamp_post pdamp_viz pdamp_warnings Threads::Threads)
 # `pdamp batch` shares its rows among MPI ranks when built with MPI.
 if(PDAMP_MPI AND MPI_CXX_FOUND)
   target_link_libraries(pdamp PRIVATE MPI::MPI_CXX)

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace pdamp::analysis {
+namespace pdamp::post {
 
 struct LineFit {
   double slope = 0.0;
@@ -16,4 +16,4 @@ struct LineFit {
 /// when all x are equal.
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, std::size_t first, std::size_t last);
 
-}  // namespace pdamp::analysis
+}  // namespace pdamp::post

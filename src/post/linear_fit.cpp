@@ -1,8 +1,8 @@
-#include "analysis/linear_fit.h"
+#include "post/linear_fit.h"
 
 #include "core/error.h"
 
-namespace pdamp::analysis {
+namespace pdamp::post {
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, std::size_t first, std::size_t last) {
   if (last > x.size() || last > y.size() || last < first + 2)
@@ -33,4 +33,4 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, std
   return fit;
 }
 
-}  // namespace pdamp::analysis
+}  // namespace pdamp::post
