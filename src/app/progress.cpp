@@ -7,11 +7,12 @@
 
 namespace pdamp {
 
-Progress::Progress(double end_time, long long end_cycle, std::function<void(const std::string&)> log_line)
+Progress::Progress(double end_time, long long end_cycle, std::function<void(const std::string&)> log_line,
+                   bool terminal)
     : end_time_(end_time),
       end_cycle_(end_cycle),
       log_line_(std::move(log_line)),
-      terminal_(isatty(STDERR_FILENO) == 1),
+      terminal_(terminal && isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 

@@ -9,8 +9,10 @@ namespace pdamp {
 
 class Progress {
  public:
-  /// `log_line` receives the 10 % lines; `end_time` and `end_cycle` (0: none) bound the run.
-  Progress(double end_time, long long end_cycle, std::function<void(const std::string&)> log_line);
+  /// `log_line` receives the 10 % lines; `end_time` and `end_cycle` (0: none) bound the run;
+  /// `terminal`: the self-rewriting line on stderr when stderr is a terminal.
+  Progress(double end_time, long long end_cycle, std::function<void(const std::string&)> log_line,
+           bool terminal = true);
   /// Called after each step; cheap except every few thousand steps.
   void update(double time, long long steps) {
     if (steps % kStride == 0) report(time, steps);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "core/error.h"
 #include "io/output_rows.h"
@@ -11,13 +12,18 @@
 namespace pdamp {
 namespace {
 
+/// A CSV written while the run goes under `NAME.part` and renamed to NAME when the run ends (any
+/// controlled way: finished, failed, stopped by a signal), so that a file with its final name is
+/// always the whole of what the run wrote; a run killed outright leaves only the `.part`.
 class CsvFile {
  public:
-  /// `resume_rows` >= 0: a restart; the file keeps its header and first `resume_rows` rows and is
-  /// appended to (docs/outputs.md, Restart).
-  explicit CsvFile(const std::string& path, long long resume_rows = -1) : path_(path) {
+  /// `resume_rows` >= 0: a restart; the file (final or `.part`, whichever the stopped run left)
+  /// keeps its header and first `resume_rows` rows and is appended to (docs/outputs.md, Restart).
+  explicit CsvFile(const std::string& path, long long resume_rows = -1) : path_(path), part_(path + ".part") {
+    std::error_code ec;
     if (resume_rows >= 0) {
-      std::ifstream in(path, std::ios::binary);
+      const std::string source = std::filesystem::exists(path) ? path : part_;
+      std::ifstream in(source, std::ios::binary);
       std::string kept, line;
       long long lines = 0;
       while (lines < resume_rows + 1 && std::getline(in, line)) {
@@ -25,26 +31,36 @@ class CsvFile {
         ++lines;
       }
       if (lines < resume_rows + 1)
-        throw RunError("restart: " + path + " has " + std::to_string(lines > 0 ? lines - 1 : 0) + " rows, the restart file expects " +
-                       std::to_string(resume_rows));
+        throw RunError("restart: " + source + " has " + std::to_string(lines > 0 ? lines - 1 : 0) +
+                       " rows, the restart file expects " + std::to_string(resume_rows));
       in.close();
-      std::ofstream(path, std::ios::binary | std::ios::trunc) << kept;
-      out_.open(path, std::ios::binary | std::ios::app);
+      std::ofstream(part_, std::ios::binary | std::ios::trunc) << kept;
+      out_.open(part_, std::ios::binary | std::ios::app);
       resumed_ = true;
     } else {
-      out_.open(path);
+      out_.open(part_, std::ios::binary | std::ios::trunc);
     }
-    if (!out_) throw RunError("cannot write " + path);
+    if (!out_) throw RunError("cannot write " + part_);
+    // The final name now belongs to this run: an earlier run's file must not pose as its result.
+    std::filesystem::remove(path_, ec);
   }
   bool resumed() const { return resumed_; }
   std::ofstream& out() { return out_; }
   void flush() {
     out_.flush();
-    if (!out_) throw RunError("writing " + path_ + " failed (disk full?)");
+    if (!out_) throw RunError("writing " + part_ + " failed (disk full?)");
+  }
+  void close() {
+    if (!out_.is_open()) return;
+    flush();
+    out_.close();
+    std::error_code ec;
+    std::filesystem::rename(part_, path_, ec);
+    if (ec) throw RunError("cannot rename " + part_ + " to " + path_ + ": " + ec.message());
   }
 
  private:
-  std::string path_;
+  std::string path_, part_;
   std::ofstream out_;
   bool resumed_ = false;
 };
@@ -71,6 +87,7 @@ class HistoryWriter : public OutputWriter {
     write_row(file_.out(), row_);
   }
   void flush() override { file_.flush(); }
+  void close(RunEnd) override { file_.close(); }
 
  private:
   const Model& model_;
@@ -91,6 +108,7 @@ class EnergyWriter : public OutputWriter {
     write_row(file_.out(), row_);
   }
   void flush() override { file_.flush(); }
+  void close(RunEnd) override { file_.close(); }
 
  private:
   const Model& model_;

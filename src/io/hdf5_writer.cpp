@@ -62,6 +62,12 @@ void string_attribute(hid_t loc, const char* name, const std::string& value) {
   checked(H5Awrite(attr.get(), type.get(), &text), "write attribute", name);
 }
 
+/// Sets a string attribute, replacing any earlier value.
+void set_string_attribute(hid_t loc, const char* name, const std::string& value) {
+  if (H5Aexists(loc, name) > 0) checked(H5Adelete(loc, name), "replace attribute", name);
+  string_attribute(loc, name, value);
+}
+
 void double_attribute(hid_t loc, const char* name, double value) {
   h5::Handle space = h5::dataspace(checked(H5Screate(H5S_SCALAR), "scalar space"));
   h5::Handle attr = h5::attribute(
@@ -90,6 +96,20 @@ class Series {
     dataset_ = extendable(loc, name, H5T_IEEE_F64LE, 1, dims, chunk);
     string_attribute(dataset_.get(), "units", units);
   }
+  /// An existing series of a stopped run, cut back to its first `keep_rows` values (a restart).
+  Series(hid_t loc, const std::string& name, hsize_t keep_rows) : name_(name), rows_(keep_rows) {
+    const hid_t id = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
+    if (id < 0) throw RunError("restart: results.h5 has no dataset " + name);
+    dataset_ = h5::dataset(id);
+    h5::Handle space = h5::dataspace(checked(H5Dget_space(id), "space of " + name));
+    hsize_t dims[1] = {0};
+    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+    if (dims[0] < keep_rows)
+      throw RunError("restart: results.h5 " + name + " has " + std::to_string(dims[0]) +
+                     " rows, the restart file expects " + std::to_string(keep_rows));
+    const hsize_t size[1] = {keep_rows};
+    checked(H5Dset_extent(id, size), "cut back", name);
+  }
   void append(double value) {
     const hsize_t size[1] = {rows_ + 1}, start[1] = {rows_}, count[1] = {1};
     checked(H5Dset_extent(dataset_.get(), size), "extend", name_);
@@ -115,6 +135,14 @@ class Table {
     series_.reserve(columns.size());
     for (const ColumnName& c : columns) series_.emplace_back(group_.get(), c.name, units.of(c.quantity));
   }
+  /// The table of a stopped run, cut back to `keep_rows` rows (a restart).
+  Table(hid_t file, const char* name, const std::vector<ColumnName>& columns, hsize_t keep_rows) {
+    const hid_t id = H5Gopen2(file, name, H5P_DEFAULT);
+    if (id < 0) throw RunError(std::string("restart: results.h5 has no group ") + name);
+    group_ = h5::group(id);
+    series_.reserve(columns.size());
+    for (const ColumnName& c : columns) series_.emplace_back(group_.get(), c.name, keep_rows);
+  }
   void append(const std::vector<double>& row) {
     for (size_t k = 0; k < series_.size(); ++k) series_[k].append(row[k]);
   }
@@ -123,6 +151,13 @@ class Table {
   h5::Handle group_;  // closed after the datasets (members go in reverse order)
   std::vector<Series> series_;
 };
+
+/// `/frames/NNNNNN`'s name for frame k.
+std::string frame_name(long long k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06lld", k);
+  return name;
+}
 
 /// The main deck file's text as read now (an *INCLUDEd file is not expanded).
 std::string deck_text(const std::string& path) {
@@ -134,30 +169,60 @@ std::string deck_text(const std::string& path) {
 
 class Hdf5Writer : public OutputWriter {
  public:
-  Hdf5Writer(const Model& model, const std::string& out_dir, const std::string& version)
+  /// `resume_count` >= 0: a restart; the stopped run's file is reopened and cut back to that
+  /// many outputs.
+  Hdf5Writer(const Model& model, const std::string& out_dir, const std::string& version, long long resume_count)
       : model_(model), path_(out_dir + "/results.h5"), units_(model.units), columns_(history_columns(model)) {
     h5::Handle fapl = h5::plist(checked(H5Pcreate(H5P_FILE_ACCESS), "file access properties"));
 #if H5_VERSION_GE(1, 10, 7)
     // No lock held while the run writes: h5dump and h5py may open the file between outputs.
     checked(H5Pset_file_locking(fapl.get(), false, true), "disable file locking of", path_);
 #endif
-    const hid_t id = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+    if (resume_count >= 0)
+      reopen(fapl.get(), static_cast<hsize_t>(resume_count));
+    else
+      create(fapl.get(), version);
+    set_string_attribute(file_.get(), "run_status", "running");
+    flush();
+  }
+
+  void create(hid_t fapl, const std::string& version) {
+    const hid_t id = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (id < 0) throw RunError("cannot create " + path_);
     file_ = h5::file(id);
     const hid_t root = file_.get();
-    string_attribute(root, "title", model.title);
+    string_attribute(root, "title", model_.title);
     string_attribute(root, "units", "length " + units_.length + ", mass " + units_.mass + ", time " + units_.time);
     string_attribute(root, "units_length", units_.length);
     string_attribute(root, "units_mass", units_.mass);
     string_attribute(root, "units_time", units_.time);
     string_attribute(root, "pdamp_version", version);
-    string_attribute(root, "deck_path", model.deck_path);
-    string_attribute(root, "deck", deck_text(model.deck_path));
+    string_attribute(root, "deck_path", model_.deck_path);
+    string_attribute(root, "deck", deck_text(model_.deck_path));
     history_.emplace(root, "/history", history_column_names(columns_), units_);
     energy_.emplace(root, "/energy", energy_column_names(), units_);
     frames_ = h5::group(checked(H5Gcreate2(root, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames"));
     frame_times_.emplace(frames_.get(), "time", units_.time);
-    flush();
+  }
+
+  void reopen(hid_t fapl, hsize_t keep) {
+    const hid_t id = H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl);
+    if (id < 0) throw RunError("restart: cannot open " + path_ + " (the stopped run's results.h5) for writing");
+    file_ = h5::file(id);
+    const hid_t root = file_.get();
+    history_.emplace(root, "/history", history_column_names(columns_), keep);
+    energy_.emplace(root, "/energy", energy_column_names(), keep);
+    const hid_t frames = H5Gopen2(root, "/frames", H5P_DEFAULT);
+    if (frames < 0) throw RunError("restart: results.h5 has no group /frames");
+    frames_ = h5::group(frames);
+    frame_times_.emplace(frames_.get(), "time", keep);
+    // Frames written after the restart point go; the continued run writes them again.
+    for (hsize_t k = keep;; ++k) {
+      const std::string name = frame_name(static_cast<long long>(k));
+      if (H5Lexists(frames_.get(), name.c_str(), H5P_DEFAULT) <= 0) break;
+      checked(H5Ldelete(frames_.get(), name.c_str(), H5P_DEFAULT), "delete frame", name);
+    }
+    frame_count_ = static_cast<long long>(keep);
   }
 
   ~Hdf5Writer() override {
@@ -189,12 +254,17 @@ class Hdf5Writer : public OutputWriter {
     last_flush_ = std::chrono::steady_clock::now();
   }
 
+  void close(RunEnd end) override {
+    set_string_attribute(file_.get(), "run_status",
+                         end == RunEnd::Finished ? "finished" : end == RunEnd::Failed ? "failed" : "interrupted");
+    flush();
+  }
+
  private:
   void write_frame(const ExplicitSolver& run) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%06lld", frame_count_);
-    h5::Handle g = h5::group(checked(H5Gcreate2(frames_.get(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                                     std::string("/frames/") + name));
+    const std::string name = frame_name(frame_count_);
+    h5::Handle g = h5::group(checked(H5Gcreate2(frames_.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                     "/frames/" + name));
     double_attribute(g.get(), "time", run.time());
 
     const ParticleState& p = run.particles();
@@ -252,8 +322,8 @@ class Hdf5Writer : public OutputWriter {
 }  // namespace
 
 std::unique_ptr<OutputWriter> make_hdf5_writer(const Model& model, const std::string& out_dir,
-                                               const std::string& pdamp_version) {
-  return std::make_unique<Hdf5Writer>(model, out_dir, pdamp_version);
+                                               const std::string& pdamp_version, long long resume_count) {
+  return std::make_unique<Hdf5Writer>(model, out_dir, pdamp_version, resume_count);
 }
 
 }  // namespace pdamp

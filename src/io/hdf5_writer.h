@@ -15,8 +15,12 @@ class Model;
 /// history.csv and energy.csv, one dataset each) and adds the frame `/frames/NNNNNN`; the file is
 /// flushed after an output when the last flush is a second (wall time) old or more, and by flush(),
 /// so readers see a whole file at most a second behind; it is closed when the writer goes (also when
-/// a run fails). Throws RunError when the file cannot be created or written.
+/// a run fails). The root attribute `run_status` is "running" while the run goes and "finished",
+/// "failed" or "interrupted" once it has ended: a file that says "running" after its run is gone
+/// was cut off (a killed run) and may be incomplete. `resume_count` >= 0 (a restart): the stopped
+/// run's file is reopened and cut back to its first `resume_count` outputs, then appended to.
+/// Throws RunError when the file cannot be created or written.
 std::unique_ptr<OutputWriter> make_hdf5_writer(const Model& model, const std::string& out_dir,
-                                               const std::string& pdamp_version);
+                                               const std::string& pdamp_version, long long resume_count = -1);
 
 }  // namespace pdamp

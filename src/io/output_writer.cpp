@@ -39,6 +39,10 @@ void OutputSchedule::flush() {
   for (Entry& e : entries_) e.writer->flush();
 }
 
+void OutputSchedule::close(RunEnd end) {
+  for (Entry& e : entries_) e.writer->close(end);
+}
+
 std::vector<ScheduleEntryState> OutputSchedule::state() const {
   std::vector<ScheduleEntryState> s;
   for (const Entry& e : entries_) s.push_back({e.name, e.count, e.last_time});

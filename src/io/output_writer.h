@@ -9,6 +9,9 @@ namespace pdamp {
 
 class ExplicitSolver;
 
+/// How a run ended: results.h5 records it, and the CSVs take their final names on every one.
+enum class RunEnd { Finished, Failed, Interrupted };
+
 class OutputWriter {
  public:
   virtual ~OutputWriter() = default;
@@ -17,6 +20,8 @@ class OutputWriter {
   virtual void write(const ExplicitSolver& run) = 0;
   /// Flushes to disk (called at the end, and when a run fails, so nothing written is lost).
   virtual void flush() = 0;
+  /// The run is over (however it ended): flush and put the files in their final form.
+  virtual void close(RunEnd /*end*/) { flush(); }
   /// True for a writer that records the schedule itself (the restart writer): it is called after
   /// every other writer due at the same step, so that what it records is the step's final schedule.
   virtual bool records_schedule() const { return false; }
@@ -39,6 +44,8 @@ class OutputSchedule {
   /// Writes every writer whose last output is older than now (the final state), then flushes.
   void finish(const ExplicitSolver& run);
   void flush();
+  /// Closes every writer (OutputWriter::close); called once, on every way a run ends.
+  void close(RunEnd end);
 
   /// Every entry's name, output count and last output time, in the order added.
   std::vector<ScheduleEntryState> state() const;

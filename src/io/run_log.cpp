@@ -9,7 +9,7 @@
 
 namespace pdamp {
 
-RunLog::RunLog(const std::string& path) : out_(path) {
+RunLog::RunLog(const std::string& path, bool append) : out_(path, append ? std::ios::app : std::ios::trunc) {
   if (!out_) throw RunError("cannot write " + path);
 }
 

@@ -11,7 +11,8 @@ struct EnergyLedger;
 
 class RunLog {
  public:
-  explicit RunLog(const std::string& path);
+  /// `append`: a restarted run adds to the stopped run's log instead of starting it afresh.
+  explicit RunLog(const std::string& path, bool append = false);
   void section(const std::string& title, const std::string& body);
   void line(const std::string& text);
   void energy_balance(const EnergyLedger& e);

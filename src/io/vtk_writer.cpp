@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -169,14 +170,22 @@ class SurfaceBuilder {
 
 class VtkWriter : public OutputWriter {
  public:
-  VtkWriter(const Model& model, const std::string& out_dir) : model_(model), out_dir_(out_dir) {
+  /// `resume_count` >= 0: a restart; the stopped run's first `resume_count` frames stay (and
+  /// frames.pvd keeps their entries), the later ones go.
+  VtkWriter(const Model& model, const std::string& out_dir, long long resume_count)
+      : model_(model), out_dir_(out_dir) {
     std::error_code ec;
     fs::create_directories(out_dir_ / "frames", ec);
     if (ec) throw RunError("cannot create " + (out_dir_ / "frames").string() + ": " + ec.message());
+    if (resume_count >= 0) read_index(resume_count);
     // Frames of an earlier run into the same folder would mix with this run's in a file-series view.
-    const std::regex ours("(particles|cavity)_[0-9]{6}\\.vtp(\\.tmp)?");
-    for (const auto& entry : fs::directory_iterator(out_dir_ / "frames", ec))
-      if (std::regex_match(entry.path().filename().string(), ours)) fs::remove(entry.path(), ec);
+    const std::regex ours("(particles|cavity)_([0-9]{6})\\.vtp(\\.tmp)?");
+    std::smatch m;
+    for (const auto& entry : fs::directory_iterator(out_dir_ / "frames", ec)) {
+      const std::string name = entry.path().filename().string();
+      if (std::regex_match(name, m, ours) && (std::stoll(m[2].str()) >= resume_count || m[3].matched))
+        fs::remove(entry.path(), ec);
+    }
   }
 
   double interval() const override { return model_.outputs.vtk_interval; }
@@ -253,6 +262,25 @@ class VtkWriter : public OutputWriter {
     return data;
   }
 
+  /// The first `count` frames of the stopped run's frames.pvd (its lines are ours: one DataSet per
+  /// line, the particles then the cavity of each frame).
+  void read_index(long long count) {
+    std::ifstream in(out_dir_ / "frames.pvd");
+    const std::regex dataset("\\s*<DataSet timestep=\"([^\"]*)\" group=\"\" part=\"([01])\" name=\"[a-z]*\" file=\"frames/([^\"]*)\"/>");
+    std::string line;
+    std::smatch m;
+    while (static_cast<long long>(frames_.size()) < count && std::getline(in, line)) {
+      if (!std::regex_match(line, m, dataset)) continue;
+      if (m[2] == "0")
+        frames_.push_back({std::strtod(m[1].str().c_str(), nullptr), m[3].str(), ""});
+      else if (!frames_.empty())
+        frames_.back().cavity = m[3].str();
+    }
+    if (static_cast<long long>(frames_.size()) < count || (count > 0 && frames_.back().cavity.empty()))
+      throw RunError("restart: " + (out_dir_ / "frames.pvd").string() + " lists " + std::to_string(frames_.size()) +
+                     " frames, the restart file expects " + std::to_string(count));
+  }
+
   /// frames.pvd, rewritten whole after every frame: part 0 the particles, part 1 the cavity.
   void write_index() const {
     const fs::path path = out_dir_ / "frames.pvd", tmp = out_dir_ / "frames.pvd.tmp";
@@ -282,8 +310,8 @@ class VtkWriter : public OutputWriter {
 
 }  // namespace
 
-std::unique_ptr<OutputWriter> make_vtk_writer(const Model& model, const std::string& out_dir) {
-  return std::make_unique<VtkWriter>(model, out_dir);
+std::unique_ptr<OutputWriter> make_vtk_writer(const Model& model, const std::string& out_dir, long long resume_count) {
+  return std::make_unique<VtkWriter>(model, out_dir, resume_count);
 }
 
 }  // namespace pdamp

@@ -13,7 +13,7 @@ double sweep_phase(const SweepLoad& s, double t, double& frequency, bool& active
       // NSTEP frequencies, F1 and F2 included, equally spaced; each held for DWELL.
       const int n = std::max(1, s.steps);
       const int k = std::clamp(static_cast<int>(std::floor(t / s.dwell)), 0, n - 1);
-      auto f_of = [&](int m) { return n == 1 ? s.f1 : s.f1 + span * m / (n - 1); };
+      auto f_of = [&](int m) { return stepped_sweep_frequency(s, m); };
       double phase = 0.0;
       for (int m = 0; m < k; ++m) phase += 2.0 * M_PI * f_of(m) * s.dwell;  // continuous at each step
       frequency = f_of(k);

@@ -12,6 +12,13 @@ namespace pdamp {
 /// (Hz); `active` is false before the sweep starts or after it ends.
 double sweep_phase(const SweepLoad& sweep, double t, double& frequency, bool& active);
 
+/// Frequency (Hz) of dwell `step` (0 .. NSTEP-1) of a stepped sweep: NSTEP frequencies from F1 to F2,
+/// both included, equally spaced.
+inline double stepped_sweep_frequency(const SweepLoad& sweep, int step) {
+  const int n = sweep.steps > 1 ? sweep.steps : 1;
+  return n == 1 ? sweep.f1 : sweep.f1 + (sweep.f2 - sweep.f1) * step / (n - 1);
+}
+
 /// The force of one sine load at time t (0 outside [TSTART, TEND]).
 double sine_force(const SineLoad& load, double t);
 

@@ -1,0 +1,157 @@
+#include "app/run_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "app/progress.h"
+#include "app/stop_signals.h"
+#include "core/error.h"
+#include "core/text.h"
+#include "deck/deck_reader.h"
+#include "io/csv_writers.h"
+#include "io/hdf5_writer.h"
+#include "io/output_writer.h"
+#include "io/restart_writer.h"
+#include "io/run_log.h"
+#include "io/sweep_table.h"
+#include "io/vtk_writer.h"
+#include "model/model_summary.h"
+#include "solver/explicit_solver.h"
+
+#ifndef PDAMP_VERSION
+#define PDAMP_VERSION "unknown"
+#endif
+
+namespace pdamp {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The output count of schedule entry `name` in a restart file, or -1 (a fresh run).
+long long resume_count(const RestartData* restart, const std::string& name) {
+  if (!restart) return -1;
+  for (const ScheduleEntryState& e : restart->schedule)
+    if (e.name == name) return e.count;
+  return -1;
+}
+
+long long resume_count_now(const OutputSchedule& schedule, const std::string& name) {
+  for (const ScheduleEntryState& e : schedule.state())
+    if (e.name == name) return e.count;
+  return 0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+std::string default_output_dir(const std::string& deck) {
+  const fs::path p(deck);
+  return (p.parent_path() / p.stem()).string();
+}
+
+RunOutcome run_job(const RunRequest& request) {
+  DeckOptions options;
+  options.overrides = request.overrides;
+  const Model model = read_deck(request.deck, options);
+  const TimeStepChoice step = choose_time_step(model);
+  ExplicitSolver solver(model, step);
+  const std::string fingerprint = model_fingerprint(model, step.dt);
+  std::unique_ptr<RestartData> restart;
+  if (!request.restart.empty()) {
+    restart = std::make_unique<RestartData>(read_restart(request.restart));
+    if (restart->fingerprint != fingerprint)
+      throw InputError("--restart " + request.restart +
+                       ": written for a different model (particles, nodes, time step or output requests differ)");
+    solver.restore_state(restart->solver);
+  }
+
+  // Only now, with the input sound, does anything reach the disk.
+  RunOutcome outcome;
+  outcome.out_dir = request.out_dir.empty() ? default_output_dir(request.deck) : request.out_dir;
+  const std::string& out_dir = outcome.out_dir;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw RunError("cannot create the output folder " + out_dir + ": " + ec.message());
+  RunLog log(out_dir + "/pdamp.log", restart != nullptr);
+  if (restart) {
+    log.line("");
+    log.line("Restarted from " + request.restart + " at t = " + format_real(solver.time()) + " (step " +
+             std::to_string(solver.steps()) + ")");
+  }
+  std::ostringstream summary;
+  write_model_summary(model, summary);
+  log.section("Model", summary.str());
+  log.line("Contact laws: " + solver.law_description());
+  log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
+  log.line("Neighbour skin: " + format_real(solver.skin()) + "; threads: 1 (the solver runs serially)");
+  write_sweep_table(model, out_dir + "/sweep.csv");
+
+  OutputSchedule schedule;
+  if (model.outputs.history_interval > 0 && !model.outputs.history_nodes.empty())
+    schedule.add(make_history_writer(model, out_dir + "/history.csv", resume_count(restart.get(), "history")),
+                 "history");
+  if (model.outputs.energy_interval > 0)
+    schedule.add(make_energy_writer(model, out_dir + "/energy.csv", resume_count(restart.get(), "energy")), "energy");
+  if (model.outputs.vtk_interval > 0)
+    schedule.add(make_vtk_writer(model, out_dir, resume_count(restart.get(), "vtk")), "vtk");
+  if (model.outputs.hdf5_interval > 0)
+    schedule.add(make_hdf5_writer(model, out_dir, PDAMP_VERSION, resume_count(restart.get(), "hdf5")), "hdf5");
+  if (model.outputs.restart_interval > 0)
+    schedule.add(make_restart_writer(model, out_dir, schedule, fingerprint,
+                                     std::max(0LL, resume_count(restart.get(), "restart"))),
+                 "restart");
+  if (restart) schedule.restore(restart->schedule);
+
+  Progress progress(model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
+                    request.terminal);
+  const auto wall_start = std::chrono::steady_clock::now();
+  try {
+    if (!restart) schedule.write_due(solver);
+    while (!solver.finished()) {
+      solver.step();
+      schedule.write_due(solver);
+      progress.update(solver.time(), solver.steps());
+      if (const int signal = stop_requested()) {
+        // The step is complete: save it, close what was written, and stop.
+        const long long index = std::max(0LL, resume_count_now(schedule, "restart"));
+        const std::string path = restart_path(out_dir, index);
+        write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
+        progress.finish();
+        schedule.close(RunEnd::Interrupted);
+        const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
+        log.line("Stopped by " + name + " at t = " + format_real(solver.time()) + " (step " +
+                 std::to_string(solver.steps()) + "); restart file " + path);
+        log.performance(solver, seconds_since(wall_start));
+        throw RunInterrupted("stopped by " + name + " at t = " + format_real(solver.time()) + "; continue with --restart " +
+                                 path,
+                             128 + signal);
+      }
+    }
+    progress.finish();
+    schedule.finish(solver);
+    schedule.close(RunEnd::Finished);
+  } catch (const RunError& e) {
+    progress.finish();
+    schedule.close(RunEnd::Failed);
+    log.line(std::string("Run failed: ") + e.what());
+    log.performance(solver, seconds_since(wall_start));
+    throw;
+  }
+  outcome.wall_seconds = seconds_since(wall_start);
+  log.energy_balance(solver.energy());
+  log.performance(solver, outcome.wall_seconds);
+  outcome.steps = solver.steps();
+  outcome.end_time = solver.time();
+  outcome.particles = static_cast<long long>(solver.particles().size());
+  outcome.energy = solver.energy();
+  return outcome;
+}
+
+}  // namespace pdamp
