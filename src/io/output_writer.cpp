@@ -20,6 +20,9 @@ void OutputSchedule::write_due(const ExplicitSolver& run) {
       if (run.time() >= due - 0.5 * run.dt()) {
         e.last_time = run.time();
         ++e.count;
+        // What the restart file records as written must be on disk: a run killed later continues
+        // from the files as they are.
+        if (pass == 1) flush();
         e.writer->write(run);
       }
     }

@@ -269,14 +269,15 @@ class VtkWriter : public OutputWriter {
     const std::regex dataset("\\s*<DataSet timestep=\"([^\"]*)\" group=\"\" part=\"([01])\" name=\"[a-z]*\" file=\"frames/([^\"]*)\"/>");
     std::string line;
     std::smatch m;
-    while (static_cast<long long>(frames_.size()) < count && std::getline(in, line)) {
+    auto complete = [&] { return static_cast<long long>(frames_.size()) >= count && (count == 0 || !frames_.back().cavity.empty()); };
+    while (!complete() && std::getline(in, line)) {
       if (!std::regex_match(line, m, dataset)) continue;
       if (m[2] == "0")
         frames_.push_back({std::strtod(m[1].str().c_str(), nullptr), m[3].str(), ""});
       else if (!frames_.empty())
         frames_.back().cavity = m[3].str();
     }
-    if (static_cast<long long>(frames_.size()) < count || (count > 0 && frames_.back().cavity.empty()))
+    if (!complete())
       throw RunError("restart: " + (out_dir_ / "frames.pvd").string() + " lists " + std::to_string(frames_.size()) +
                      " frames, the restart file expects " + std::to_string(count));
   }

@@ -122,3 +122,120 @@ TEST_CASE("restart: SIGTERM finishes the step, writes a restart file and exits 1
   const pdamp::RestartData data = pdamp::read_restart(newest.string());
   CHECK(data.solver.time > 0.0);
 }
+
+namespace {
+
+// The shaken deck with frames and results.h5 as well, long enough (T_END) that a signal lands mid-run.
+std::string shaken_deck_all_outputs(const std::string& t_end) {
+  std::string deck = shaken_deck();
+  deck.replace(deck.find("R T_END, 0.04"), 13, "R T_END, " + t_end);
+  deck.replace(deck.find("*END\n"), 5, "*DATABASE_VTK\n2.0e-3\n*DATABASE_HDF5\n1.0e-3\n*END\n");
+  return deck;
+}
+
+// `h5dump` of one object of results.h5, without the first line (it names the file).
+std::string h5dump(const std::string& option, const fs::path& file, const fs::path& scratch) {
+  const fs::path text = scratch / "h5dump.txt";
+  const std::string command = "h5dump " + option + " '" + file.string() + "' > '" + text.string() + "' 2>&1";
+  if (std::system(command.c_str()) != 0) return "h5dump failed: " + read_file(text);
+  const std::string all = read_file(text);
+  return all.substr(all.find('\n') + 1);
+}
+
+// Starts `pdamp ARGS` in the background, sends `signal` once `wait_for` exists (the run is under
+// way however loaded the machine is; 60 s at most), returns the exit status.
+int run_and_signal(const std::string& args, const std::string& signal, const fs::path& wait_for,
+                   const fs::path& scratch) {
+  const std::string command = std::string(PDAMP_BINARY) + " " + args + " > '" + (scratch / "stdout.txt").string() +
+                              "' 2> '" + (scratch / "stderr.txt").string() + "' & p=$!; for i in $(seq 6000); do [ -e '" +
+                              wait_for.string() + "' ] && break; sleep 0.01; done; kill -" + signal +
+                              " $p; wait $p; echo $? > '" + (scratch / "status.txt").string() + "'";
+  if (std::system(command.c_str()) != 0) return -1;
+  return std::stoi(read_file(scratch / "status.txt"));
+}
+
+fs::path newest_restart(const fs::path& dir) {
+  fs::path newest;
+  for (const fs::path& p : restart_files(dir))
+    if (newest.empty() || fs::last_write_time(p) >= fs::last_write_time(newest)) newest = p;
+  return newest;
+}
+
+// Every output of `a` and `b` the same: CSV bytes, frames.pvd and frame bytes, results.h5 contents.
+void check_same_outputs(const fs::path& a, const fs::path& b, const fs::path& scratch) {
+  for (const char* file : {"history.csv", "energy.csv", "frames.pvd"}) {
+    INFO(file);
+    REQUIRE(fs::exists(a / file));
+    REQUIRE(fs::exists(b / file));
+    CHECK(read_file(a / file) == read_file(b / file));
+  }
+  CHECK(!fs::exists(b / "history.csv.part"));
+  int frames = 0;
+  for (const auto& e : fs::directory_iterator(a / "frames")) {
+    INFO(e.path().filename());
+    CHECK(read_file(e.path()) == read_file(b / "frames" / e.path().filename()));
+    ++frames;
+  }
+  CHECK(frames == 2 * 101);  // t = 0 and every 2e-3 to 0.2, particles and cavity
+  int b_frames = 0;
+  for (const auto& e : fs::directory_iterator(b / "frames")) b_frames += e.is_regular_file();
+  CHECK(b_frames == frames);  // none left over from after the restart point
+  for (const char* object : {"-g /history", "-g /energy", "-d /frames/time", "-g /frames/000200"}) {
+    INFO(object);
+    const std::string dump = h5dump(object, a / "results.h5", scratch);
+    CHECK(dump.size() > 100);
+    CHECK(dump == h5dump(object, b / "results.h5", scratch));
+  }
+  CHECK_THAT(h5dump("-g /frames/000201", b / "results.h5", scratch), Catch::Contains("failed"));
+  CHECK_THAT(h5dump("-a /run_status", b / "results.h5", scratch), Catch::Contains("\"finished\""));
+}
+
+}  // namespace
+
+TEST_CASE("restart: continued from the file SIGTERM wrote, every output matches the run that never stopped",
+          "[restart][io][signal]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck_all_outputs("0.2"));
+  const fs::path full = dir.path() / "full", stopped = dir.path() / "stopped";
+  REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
+  REQUIRE(run_and_signal("run " + deck + " -o " + stopped.string(), "TERM", stopped / "restart_000002.h5",
+                         dir.path()) == 143);
+  // Stopped cleanly: every file under its final name, results.h5 says how the run ended.
+  CHECK(fs::exists(stopped / "history.csv"));
+  CHECK(!fs::exists(stopped / "history.csv.part"));
+  CHECK_THAT(h5dump("-a /run_status", stopped / "results.h5", dir.path()), Catch::Contains("\"interrupted\""));
+  const fs::path from = newest_restart(stopped);
+  const pdamp::RestartData data = pdamp::read_restart(from.string());
+  INFO("stopped at t = " << data.solver.time);
+  REQUIRE(data.solver.time > 0.0);
+  REQUIRE(data.solver.time < 0.2);  // the signal came mid-run
+  const auto r = run_pdamp("run " + deck + " -o " + stopped.string() + " --restart " + from.string(), dir.path());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  check_same_outputs(full, stopped, dir.path());
+  const std::string log = read_file(stopped / "pdamp.log");
+  CHECK_THAT(log, Catch::Contains("Stopped by SIGTERM") && Catch::Contains("Restarted from"));
+}
+
+TEST_CASE("restart: a killed run leaves only .part CSVs; continued from its last restart file it matches",
+          "[restart][io][signal]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck_all_outputs("0.2"));
+  const fs::path full = dir.path() / "full", killed = dir.path() / "killed";
+  REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
+  CHECK_THAT(h5dump("-a /run_status", full / "results.h5", dir.path()), Catch::Contains("\"finished\""));
+  REQUIRE(run_and_signal("run " + deck + " -o " + killed.string(), "KILL", killed / "restart_000003.h5",
+                         dir.path()) == 137);
+  // Nothing under a final name claims to be the whole run.
+  CHECK(!fs::exists(killed / "history.csv"));
+  CHECK(!fs::exists(killed / "energy.csv"));
+  CHECK(fs::exists(killed / "history.csv.part"));
+  for (const auto& e : fs::directory_iterator(killed / "frames"))  // a frame cut off is only a .tmp
+    CHECK((e.path().extension() == ".vtp" || e.path().extension() == ".tmp"));
+  REQUIRE(!restart_files(killed).empty());
+  const fs::path from = newest_restart(killed);
+  const auto r = run_pdamp("run " + deck + " -o " + killed.string() + " --restart " + from.string(), dir.path());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  check_same_outputs(full, killed, dir.path());
+}
