@@ -6,7 +6,9 @@ namespace pdamp {
 namespace {
 
 // Options that stand alone (no value follows).
-bool is_flag(const std::string& name) { return name == "--help" || name == "--version"; }
+bool is_flag(const std::string& name) {
+  return name == "--help" || name == "--version" || name == "--log-x" || name == "--log-y" || name == "--points";
+}
 
 }  // namespace
 

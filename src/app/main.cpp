@@ -2,7 +2,11 @@
 // (0 done, 1 the run failed, 2 bad input).
 #include <iostream>
 
+#include "app/batch_command.h"
 #include "app/command_line.h"
+#include "app/frf_command.h"
+#include "app/plot_command.h"
+#include "app/ringdown_command.h"
 #include "app/run_command.h"
 #include "core/error.h"
 #include "core/text.h"
@@ -28,6 +32,24 @@ Usage:
   pdamp render OUTDIR [--every K] [--size WxH] [--movie FILE.mp4] [--fps F]
                                         PNG frames of a run's *DATABASE_VTK output in
                                         OUTDIR/render (no display needed); --movie needs ffmpeg
+  pdamp frf OUTDIR [OUTDIR2] [--node N] [--dof D] [--measured FILE.csv] [--plot yes|no]
+                                        steady-state response per dwell of a stepped sweep:
+                                        frf.csv, frf.png, peak_frequency and peak_amplitude
+  pdamp ringdown OUTDIR [--node N] [--dof D] [--signal u|v|a] [--g VALUE] [--t0 T]
+                 [--trim PERIODS] [--window PERIODS] [--plot yes|no]
+                                        damping from the Hilbert envelope of a free decay:
+                                        zeta, frequency, ringdown.csv, damping_vs_amplitude.csv
+  pdamp plot FILE.csv... --x COL --y COL [--y COL]... -o OUT.png [--label L]... [--title T]
+             [--x-label L] [--y-label L] [--log-x] [--log-y] [--points] [--size WxH]
+                                        a line plot of CSV columns (one series per file and
+                                        --y column): histories, energies, batch summaries
+  pdamp batch DECK --table PARAMS.csv [-o OUTDIR] [-j N]
+                                        one run per row of PARAMS.csv (a header of the deck's
+                                        *PARAMETER names, optional column `name`), each in
+                                        OUTDIR/<name or row_NNN>, then OUTDIR/summary.csv;
+                                        OUTDIR default: the deck's output folder + "_batch",
+                                        beside the deck; -j N rows at once; under mpirun the
+                                        rows are shared among the ranks
   pdamp --help                          this text
   pdamp --version                       the version
 
@@ -93,7 +115,11 @@ int dispatch(const CommandLine& cl) {
   }
   if (cl.command == "check") return check(cl);
   if (cl.command == "run") return run_command(cl);
+  if (cl.command == "batch") return batch_command(cl);
   if (cl.command == "render") return render(cl);
+  if (cl.command == "frf") return frf_command(cl);
+  if (cl.command == "ringdown") return ringdown_command(cl);
+  if (cl.command == "plot") return plot_command(cl);
   throw InputError("unknown command '" + cl.command + "' (see pdamp --help)");
 }
 

@@ -1,0 +1,138 @@
+// `pdamp frf` and `pdamp ringdown` as a user runs them, on history.csv and sweep.csv files written
+// here (the solver's own runs are in tests/verification/test_frf_receptance.cpp and
+// test_ringdown_linear_decay.cpp): the printed keys, the files, and exit status 2 with a message
+// naming the option or the file for bad input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "post/csv_table.h"
+#include "support/run_binary.h"
+#include "support/temp_deck.h"
+
+using Catch::Matchers::Contains;
+using pdamp::test::run_pdamp;
+using pdamp::test::TempDir;
+
+namespace {
+
+std::map<std::string, std::string> keys(const std::string& out) {
+  std::map<std::string, std::string> k;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(": ");
+    if (colon != std::string::npos) k[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  return k;
+}
+
+std::string num(double v) {
+  char t[40];
+  std::snprintf(t, sizeof t, "%.17g", v);
+  return t;
+}
+
+// history.csv with nodes 4 and 9: node 4 decays along y at zeta 0.01, 25 Hz; in two dwells
+// (20 Hz, 30 Hz, 1 s each) node 9's z follows 1e-3 sin(force phase - 0.5) and
+// 2e-3 sin(force phase - 2.0).
+std::string synthetic_history() {
+  std::string text = "t";
+  for (int node : {4, 9})
+    for (const char* q : {"u", "v", "a"})
+      for (const char* d : {"x", "y", "z"}) text += "," + std::to_string(node) + "." + q + d;
+  text += "\n";
+  const double wn = 2 * M_PI * 25.0, zeta = 0.01, wd = wn * std::sqrt(1 - zeta * zeta);
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = i * 1e-3;
+    const double uy = 1e-3 * std::exp(-zeta * wn * t) * std::cos(wd * t);
+    const double uz = t < 1.0 ? 1e-3 * std::sin(2 * M_PI * 20 * t - 0.5)
+                              : 2e-3 * std::sin(2 * M_PI * 20 * 1.0 + 2 * M_PI * 30 * (t - 1.0) - 2.0);
+    text += num(t) + ",0," + num(uy) + ",0,0,0,0,0,0,0" + ",0,0," + num(uz) + ",0,0,0,0,0,0\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("pdamp frf and ringdown on written files: keys and outputs", "[post][cli]") {
+  TempDir dir;
+  dir.write("run/history.csv", synthetic_history());
+  dir.write("run/sweep.csv", "step,frequency,t_start,t_end,force_amplitude,node,dof\n0,20,0,1,0.5,9,3\n1,30,1,2,0.5,9,3\n");
+  const std::string run = (dir.path() / "run").string();
+
+  const auto frf = run_pdamp("frf '" + run + "' --plot no", dir.path());
+  INFO(frf.out << frf.err);
+  REQUIRE(frf.status == 0);
+  const auto k = keys(frf.out);
+  CHECK(std::stod(k.at("peak_frequency")) == 30.0);
+  CHECK(std::stod(k.at("peak_amplitude")) == Approx(2e-3).epsilon(1e-8));
+  CHECK(k.at("response") == "9.uz");
+  const pdamp::post::CsvTable table = pdamp::post::read_csv_table(run + "/frf.csv");
+  REQUIRE(table.names.size() >= 5);
+  CHECK(std::vector<std::string>(table.names.begin(), table.names.begin() + 5) ==
+        std::vector<std::string>{"freq", "amplitude", "phase", "force_amplitude", "receptance"});
+  CHECK(table.column("phase")[0] == Approx(-0.5 * 180 / M_PI).margin(1e-6));
+  CHECK(table.column("phase")[1] == Approx(-2.0 * 180 / M_PI).margin(1e-6));
+  CHECK(table.column("receptance")[1] == Approx(4e-3).epsilon(1e-8));
+
+  const auto ring = run_pdamp("ringdown '" + run + "' --plot no", dir.path());
+  INFO(ring.out << ring.err);
+  REQUIRE(ring.status == 0);
+  const auto r = keys(ring.out);
+  CHECK(r.at("signal") == "4.uy");  // the first history node, the DOF that moves most
+  CHECK(std::stod(r.at("zeta")) == Approx(0.01).epsilon(2e-3));
+  CHECK(std::stod(r.at("frequency")) == Approx(25.0 * std::sqrt(1 - 1e-4)).epsilon(1e-4));
+  const pdamp::post::CsvTable rd = pdamp::post::read_csv_table(run + "/ringdown.csv");
+  for (const char* c : {"t", "signal", "envelope", "envelope_db", "fit_db"}) CHECK(rd.has(c));
+  const pdamp::post::CsvTable dv = pdamp::post::read_csv_table(run + "/damping_vs_amplitude.csv");
+  REQUIRE(dv.names.size() >= 2);
+  CHECK(dv.names[0] == "amplitude");
+  CHECK(dv.names[1] == "zeta");
+  CHECK(dv.rows() > 5);
+}
+
+TEST_CASE("pdamp frf and ringdown: bad arguments and missing files exit 2 naming them", "[post][cli]") {
+  TempDir dir;
+  dir.write("run/history.csv", synthetic_history());
+  dir.write("empty/x.txt", "");
+  const std::string run = "'" + (dir.path() / "run").string() + "'";
+  const std::string empty = "'" + (dir.path() / "empty").string() + "'";
+  const struct {
+    std::string args, expected;
+  } cases[] = {
+      {"frf", "one or two output folders"},
+      {"frf /no/such/folder", "/no/such/folder"},
+      {"frf " + empty, "sweep.csv"},
+      {"frf " + run + " --dof 4", "--dof 4"},
+      {"frf " + run + " --node x", "--node x"},
+      {"frf " + run + " --colour red", "unknown option '--colour'"},
+      {"frf " + run + " --measured /no/such.csv", "--measured /no/such.csv"},
+      {"frf " + run + " --plot maybe", "--plot maybe"},
+      {"ringdown", "exactly one output folder"},
+      {"ringdown " + empty, "history.csv"},
+      {"ringdown " + run + " --signal q", "--signal q"},
+      {"ringdown " + run + " --g 9.81", "--g"},
+      {"ringdown " + run + " --signal a --g -1", "--g -1"},
+      {"ringdown " + run + " --t0 soon", "--t0 soon"},
+      {"ringdown " + run + " --window 0", "--window 0"},
+      {"ringdown " + run + " --node 5", "node 5 is not a *DATABASE_HISTORY_NODE"},
+      {"ringdown " + run + " --node 4 --dof 0", "--dof 0"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_pdamp(c.args, dir.path());
+    INFO("pdamp " << c.args << "\n" << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains(c.expected));
+  }
+  // A sweep.csv with no history.csv: the message names history.csv.
+  dir.write("empty/sweep.csv", "step,frequency,t_start,t_end,force_amplitude,node,dof\n0,20,0,1,0.5,4,3\n");
+  const auto r = run_pdamp("frf " + empty, dir.path());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("history.csv"));
+}
