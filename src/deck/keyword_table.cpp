@@ -9,11 +9,13 @@ const std::vector<KeywordSpec>& keyword_table() {
       // Deck and control
       title_keyword(), units_keyword(), parameter_keyword(), parameter_expression_keyword(),
       control_termination_keyword(), control_timestep_keyword(), control_particle_keyword(),
+      control_temperature_keyword(),
       // Structure
       node_keyword(), element_mass_keyword(), element_spring_ground_keyword(), element_spring_keyword(),
       boundary_spc_node_keyword(), boundary_prescribed_motion_node_keyword(),
       // Materials and parts
-      mat_elastic_keyword(), mat_viscoelastic_maxwell3_keyword(), mat_rigid_keyword(), part_keyword(),
+      mat_elastic_keyword(), mat_viscoelastic_maxwell3_keyword(), mat_rigid_keyword(),
+      mat_add_temperature_curves_keyword(), part_keyword(),
       // Particles and contact
       particle_sphere_keyword(), particle_generate_keyword(), contact_particle_keyword(),
       // Cavities

@@ -17,6 +17,13 @@ struct Controls {
   SourceLocation termination_where;
 };
 
+/// *CONTROL_TEMPERATURE (pdamp): the run's uniform temperature, at which the temperature curves of
+/// *MAT_ADD_TEMPERATURE_CURVES and *CONTACT_PARTICLE card 2 are evaluated.
+struct RunTemperature {
+  double value = 0.0;  // in the deck's temperature unit (the curves' abscissa)
+  SourceLocation where;
+};
+
 enum class TangentialModel { Coulomb = 1, RegularisedCoulomb = 2, MindlinSpring = 3 };
 enum class NormalModel { FromMaterial = 1, HertzRestitution = 2 };
 
@@ -30,6 +37,12 @@ struct ContactSettings {
   double restitution = 1.0;    // COR for NMODEL 2
   bool given = false;
   SourceLocation where;
+  // Card 2: friction against temperature (curve ids, 0 = none), evaluated at *CONTROL_TEMPERATURE.
+  bool wall_friction_given = false;  // FRICW written (else it follows FRIC, at temperature too)
+  int friction_curve = 0;            // LCFRIC
+  int wall_friction_curve = 0;       // LCFRICW
+  double card_friction = 0.0, card_wall_friction = 0.0;  // FRIC, FRICW as written, when a curve replaced them
+  SourceLocation curves_where;       // card 2
 };
 
 struct HistoryNode {

@@ -11,4 +11,13 @@ const char* Material::kind_name() const {
   return "?";
 }
 
+const char* Material::keyword() const {
+  switch (kind) {
+    case MaterialKind::Elastic: return "MAT_ELASTIC";
+    case MaterialKind::ViscoelasticMaxwell3: return "MAT_VISCOELASTIC_MAXWELL3";
+    case MaterialKind::Rigid: return "MAT_RIGID";
+  }
+  return "?";
+}
+
 }  // namespace pdamp

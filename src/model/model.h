@@ -35,6 +35,7 @@ class Model {
   std::vector<PrescribedMotion> prescribed_motions;
 
   std::vector<Material> materials;
+  std::vector<MaterialTemperatureCurves> temperature_curves;  // *MAT_ADD_TEMPERATURE_CURVES
   std::vector<Part> parts;
 
   std::vector<ParticleSphere> particles;
@@ -53,6 +54,7 @@ class Model {
   std::vector<InitialDisplacement> initial_displacements;
 
   Controls controls;
+  std::optional<RunTemperature> temperature;  // *CONTROL_TEMPERATURE
   ContactSettings contact;
   OutputRequests outputs;
 

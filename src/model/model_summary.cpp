@@ -108,6 +108,22 @@ void write_materials(const Model& m, const UnitText& u, std::ostream& out) {
     else
       out << ", E = " << u.plain(mat.youngs_modulus);
     out << ", PR = " << u.plain(mat.poisson_ratio) << "\n";
+    for (const MaterialTemperatureCurves& tc : m.temperature_curves) {
+      if (tc.material != mat.id || !mat.at_temperature) continue;
+      const bool maxwell = mat.kind == MaterialKind::ViscoelasticMaxwell3;
+      out << "    at T = " << format_real(m.temperature->value) << " from *MAT_ADD_TEMPERATURE_CURVES (card:";
+      const char* sep = " ";
+      auto card = [&](int curve, const char* name, const std::string& value) {
+        if (curve == 0) return;
+        out << sep << name << " = " << value << " [curve " << curve << "]";
+        sep = ", ";
+      };
+      card(tc.modulus, maxwell ? "E0" : "E", u.plain(mat.card.youngs_modulus));
+      card(tc.long_term_modulus, "EINF", u.plain(mat.card.long_term_modulus));
+      card(tc.relaxation_time, "TAU", u.time(mat.card.relaxation_time));
+      card(tc.poisson_ratio, "PR", u.plain(mat.card.poisson_ratio));
+      out << ")\n";
+    }
   }
   out << "Parts: " << m.parts.size() << "\n";
   for (const Part& p : m.parts)
@@ -151,8 +167,13 @@ void write_particles(const Model& m, const UnitText& u, std::ostream& out) {
 void write_contact(const Model& m, const UnitText& u, std::ostream& out) {
   const ContactSettings& c = m.contact;
   out << "Contact: " << (c.given ? "" : "(no *CONTACT_PARTICLE: the defaults) ");
-  out << "friction particle-particle " << u.plain(c.friction) << ", particle-wall " << u.plain(c.wall_friction)
-      << "\n  tangential: "
+  out << "friction particle-particle " << u.plain(c.friction) << ", particle-wall " << u.plain(c.wall_friction);
+  if (m.temperature && (c.friction_curve != 0 || c.wall_friction_curve != 0))
+    out << " (at T = " << format_real(m.temperature->value) << "; card: FRIC = " << u.plain(c.card_friction)
+        << (c.friction_curve ? " [curve " + std::to_string(c.friction_curve) + "]" : std::string())
+        << ", FRICW = " << u.plain(c.card_wall_friction)
+        << (c.wall_friction_curve ? " [curve " + std::to_string(c.wall_friction_curve) + "]" : std::string()) << ")";
+  out << "\n  tangential: "
       << (c.tangential == TangentialModel::Coulomb              ? "Coulomb (paper eq. 6)"
           : c.tangential == TangentialModel::RegularisedCoulomb ? "Coulomb with viscous friction GAMT = " + u.plain(c.viscous_friction)
                                                                 : std::string("Mindlin spring with a Coulomb limit"))
@@ -233,6 +254,9 @@ void write_model_summary(const Model& m, std::ostream& out) {
     for (const ParameterValue& p : m.parameters)
       out << "  " << p.name << " = " << format_real(p.value) << (p.from_command_line ? "  (from -D)" : "") << "\n";
   }
+  if (m.temperature)
+    out << "Temperature: T = " << format_real(m.temperature->value)
+        << " (*CONTROL_TEMPERATURE; material and friction values below are those at T)\n";
   write_structure(m, u, out);
   write_cavities(m, u, out);
   write_materials(m, u, out);

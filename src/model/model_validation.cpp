@@ -9,6 +9,7 @@
 #include "core/text.h"
 #include "model/particle_generator.h"
 #include "model/particle_overlap.h"
+#include "model/temperature.h"
 
 namespace pdamp {
 namespace {
@@ -278,6 +279,7 @@ void validate_controls(const Model& m) {
 void validate_model(Model& m) {
   validate_structure(m);
   validate_parts(m);
+  apply_temperature(m);  // the values at T replace the card values before anything reads them
   validate_cavities(m);
   place_explicit_particles(m);
   validate_generations(m);

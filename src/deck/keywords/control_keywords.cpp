@@ -93,4 +93,17 @@ KeywordSpec control_particle_keyword() {
   return k;
 }
 
+KeywordSpec control_temperature_keyword() {
+  KeywordSpec k{"CONTROL_TEMPERATURE",
+                "the run's uniform temperature, at which the temperature curves are evaluated (pdamp)", {}, {}, true,
+                nullptr};
+  k.head = {CardSpec{{required_real("T", "temperature", Bounds(),
+                                    "run temperature, in the unit of the temperature curves' abscissas")}}};
+  k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
+    const ParsedCard& c = b.head()[0];
+    m.model().temperature = RunTemperature{c.real("T"), c.where()};
+  };
+  return k;
+}
+
 }  // namespace pdamp

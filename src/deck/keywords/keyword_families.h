@@ -21,6 +21,7 @@ KeywordSpec parameter_expression_keyword();
 KeywordSpec control_termination_keyword();
 KeywordSpec control_timestep_keyword();
 KeywordSpec control_particle_keyword();
+KeywordSpec control_temperature_keyword();
 // structure_keywords.cpp
 KeywordSpec node_keyword();
 KeywordSpec element_mass_keyword();
@@ -32,6 +33,7 @@ KeywordSpec boundary_prescribed_motion_node_keyword();
 KeywordSpec mat_elastic_keyword();
 KeywordSpec mat_viscoelastic_maxwell3_keyword();
 KeywordSpec mat_rigid_keyword();
+KeywordSpec mat_add_temperature_curves_keyword();
 KeywordSpec part_keyword();
 // particle_keywords.cpp
 KeywordSpec particle_sphere_keyword();

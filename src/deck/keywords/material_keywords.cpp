@@ -101,4 +101,32 @@ KeywordSpec part_keyword() {
   return k;
 }
 
+KeywordSpec mat_add_temperature_curves_keyword() {
+  KeywordSpec k{"MAT_ADD_TEMPERATURE_CURVES",
+                "materials' properties against temperature: curve ids for E (E0), EINF, TAU, PR (pdamp)", {}, {},
+                false, nullptr};
+  auto curve_field = [](const char* name, const char* meaning) {
+    return optional_int(name, 0, non_negative(), meaning);
+  };
+  k.repeat = {CardSpec{{material_id(),
+                        curve_field("LCE",
+                                    "curve of E against temperature (E0 for *MAT_VISCOELASTIC_MAXWELL3); 0: the card's"),
+                        curve_field("LCEINF", "curve of EINF against temperature (Maxwell3 only); 0: the card's"),
+                        curve_field("LCTAU", "curve of TAU against temperature (Maxwell3 only); 0: the card's"),
+                        curve_field("LCPR", "curve of PR against temperature; 0: the card's")}}};
+  k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
+    for (const auto& group : b.groups()) {
+      const ParsedCard& c = group[0];
+      const int mid = c.integer("MID");
+      for (const MaterialTemperatureCurves& t : m.model().temperature_curves)
+        if (t.material == mid)
+          c.fail("MID", "material " + std::to_string(mid) + " already has temperature curves at " + t.where.file +
+                            ":" + std::to_string(t.where.line));
+      m.model().temperature_curves.push_back(
+          {mid, c.integer("LCE"), c.integer("LCEINF"), c.integer("LCTAU"), c.integer("LCPR"), c.where()});
+    }
+  };
+  return k;
+}
+
 }  // namespace pdamp

@@ -71,11 +71,22 @@ KeywordSpec contact_particle_keyword() {
                                    "1 from the material (Hertz or Lee-Radok), 2 Hertz with restitution damping"),
                       optional_real("COR", 1.0, "1", Bounds{0.0, 1.0, true, false},
                                     "coefficient of restitution for NMODEL 2")}}};
+  // Card 2 (like LS-DYNA's THERMAL_FRICTION card of a contact): friction against temperature.
+  CardSpec thermal{{optional_int("LCFRIC", 0, non_negative(),
+                                 "curve of FRIC against temperature (*CONTROL_TEMPERATURE); 0: FRIC"),
+                    optional_int("LCFRICW", 0, non_negative(),
+                                 "curve of FRICW against temperature; 0: FRICW (or, FRICW empty, the friction at T)")}};
+  thermal.optional = true;
+  k.head.push_back(thermal);
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     const ParsedCard& c = b.head()[0];
     ContactSettings& s = m.model().contact;
     s.friction = c.real("FRIC");
     s.wall_friction = c.given("FRICW") ? c.real("FRICW") : s.friction;
+    s.wall_friction_given = c.given("FRICW");
+    s.friction_curve = b.head()[1].integer("LCFRIC");
+    s.wall_friction_curve = b.head()[1].integer("LCFRICW");
+    s.curves_where = b.head()[1].where();
     s.tangential = static_cast<TangentialModel>(c.integer("TMODEL"));
     s.viscous_friction = c.real("GAMT");
     s.normal = static_cast<NormalModel>(c.integer("NMODEL"));
