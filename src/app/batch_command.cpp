@@ -54,6 +54,7 @@ void run_row(const std::string& deck, const BatchTable& table, std::size_t k, co
     r.steps = outcome.steps;
     r.end_time = outcome.end_time;
     r.set_energies(outcome.energy);
+    add_second_half_dissipation(request.out_dir, r);
   } catch (const RunInterrupted& e) {
     r.status = RowStatus::Interrupted;
     r.message = e.what();

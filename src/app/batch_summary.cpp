@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,8 +17,12 @@ namespace pdamp {
 namespace {
 
 const char* const kDofs[3] = {"ux", "uy", "uz"};
-const char* const kEnergyColumns[7] = {"w_external",    "e_dashpot",   "e_pp_normal", "e_pp_friction",
-                                       "e_pw_normal",   "e_pw_friction", "e_balance"};
+// e_dissipated: every mechanism (dashpots, particle-particle, particle-wall) over the run;
+// e_dissipated_second_half: the same from t_end/2 to t_end (energy.csv), i.e. past a start-up
+// (particles settling onto a wall under a suddenly applied load) that can dwarf the damping.
+const char* const kEnergyColumns[9] = {"w_external",    "e_dashpot",     "e_pp_normal", "e_pp_friction",
+                                       "e_pw_normal",   "e_pw_friction", "e_balance",   "e_dissipated",
+                                       "e_dissipated_second_half"};
 
 // RFC 4180: a cell with a comma, a quote or a line break is quoted, its quotes doubled.
 std::string cell(const std::string& text) {
@@ -83,7 +88,34 @@ const char* status_text(RowStatus status) {
 
 void BatchRowResult::set_energies(const EnergyLedger& e) {
   energies = {e.w_external,  e.e_dashpot,     e.e_pp_normal, e.e_pp_friction,
-              e.e_pw_normal, e.e_pw_friction, e.balance()};
+              e.e_pw_normal, e.e_pw_friction, e.balance(),
+              e.e_dashpot + e.e_pp_normal + e.e_pp_friction + e.e_pw_normal + e.e_pw_friction};
+}
+
+void add_second_half_dissipation(const std::string& row_dir, BatchRowResult& result) {
+  if (result.energies.size() != 8 || !result.end_time) return;
+  const std::string path = row_dir + "/energy.csv";
+  double value = std::numeric_limits<double>::quiet_NaN();
+  if (std::filesystem::exists(path)) {
+    try {
+      const char* const mechanisms[5] = {"e_dashpot", "e_pp_normal", "e_pp_friction", "e_pw_normal", "e_pw_friction"};
+      std::vector<std::string> wanted{"t"};
+      for (const char* m : mechanisms) wanted.emplace_back(m);
+      const post::CsvTable energy = post::read_csv_table(path, wanted);
+      const std::vector<double>& t = energy.column("t");
+      // The first output at or past half the run.
+      const auto half = std::lower_bound(t.begin(), t.end(), 0.5 * *result.end_time);
+      if (half != t.end()) {
+        const std::size_t k = static_cast<std::size_t>(half - t.begin());
+        double at_half = 0.0;
+        for (const char* m : mechanisms) at_half += energy.column(m)[k];
+        value = result.energies[7] - at_half;
+      }
+    } catch (const InputError&) {
+      // Left empty: the summary's other columns still stand.
+    }
+  }
+  result.energies.push_back(value);
 }
 
 std::vector<int> summary_nodes(const std::vector<BatchRowFacts>& facts) {
@@ -230,7 +262,8 @@ std::string summary_csv(const BatchTable& table, const std::vector<int>& nodes,
       << (r.steps ? std::to_string(*r.steps) : std::string()) << "," << number(r.end_time);
     for (std::size_t p = 0; p < 3 * nodes.size(); ++p) o << "," << (p < r.peaks.size() ? number(r.peaks[p]) : "");
     o << "," << number(r.zeta) << "," << number(r.frequency) << "," << cell(r.ringdown);
-    for (std::size_t e = 0; e < 7; ++e) o << "," << (e < r.energies.size() ? csv_number(r.energies[e]) : "");
+    for (std::size_t e = 0; e < 9; ++e)
+      o << "," << (e < r.energies.size() && std::isfinite(r.energies[e]) ? csv_number(r.energies[e]) : "");
     o << "\n";
   }
   return o.str();

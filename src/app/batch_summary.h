@@ -28,14 +28,19 @@ struct BatchRowResult {
   std::vector<std::optional<double>> peaks;
   std::optional<double> zeta, frequency;  ///< the ring-down, when it applies and succeeds
   std::string ringdown;  ///< the analysed column (e.g. `1.uz`), or why there is no zeta
-  /// w_external, e_dashpot, e_pp_normal, e_pp_friction, e_pw_normal, e_pw_friction, e_balance at the
-  /// end; empty unless the row ran to its end.
+  /// w_external, e_dashpot, e_pp_normal, e_pp_friction, e_pw_normal, e_pw_friction, e_balance,
+  /// e_dissipated at the end, then e_dissipated_second_half (NaN when there is no energy.csv); empty
+  /// unless the row ran to its end.
   std::vector<double> energies;
   double wall_seconds = 0.0;  ///< batch.log only
   int rank = 0;               ///< the MPI rank that ran it (batch.log only)
 
   void set_energies(const EnergyLedger& e);
 };
+
+/// Appends e_dissipated_second_half to `result.energies`: the energy dissipated from the first
+/// energy.csv output at or past half the run to its end (NaN without energy.csv).
+void add_second_half_dissipation(const std::string& row_dir, BatchRowResult& result);
 
 /// The history nodes that get peak columns: every row's *DATABASE_HISTORY_NODE, first seen first.
 std::vector<int> summary_nodes(const std::vector<BatchRowFacts>& facts);

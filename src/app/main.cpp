@@ -41,6 +41,7 @@ Usage:
                                         zeta, frequency, ringdown.csv, damping_vs_amplitude.csv
   pdamp plot FILE.csv... --x COL --y COL [--y COL]... -o OUT.png [--label L]... [--title T]
              [--x-label L] [--y-label L] [--log-x] [--log-y] [--points] [--size WxH]
+             [--legend top-right|top-left|bottom-right|bottom-left]
                                         a line plot of CSV columns (one series per file and
                                         --y column): histories, energies, batch summaries
   pdamp batch DECK --table PARAMS.csv [-o OUTDIR] [-j N]

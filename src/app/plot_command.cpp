@@ -24,7 +24,7 @@ std::vector<std::string> all_values(const CommandLine& cl, const std::string& na
 
 int plot_command(const CommandLine& cl) {
   cl.accept_only({"--x", "--y", "-o", "--label", "--title", "--x-label", "--y-label", "--log-x", "--log-y", "--points",
-                  "--size"});
+                  "--size", "--legend"});
   if (cl.positional.empty()) throw InputError("plot: give at least one CSV file (pdamp plot FILE.csv --x COL --y COL -o OUT.png)");
   if (!cl.has_option("--x")) throw InputError("plot: --x COLUMN is required");
   const std::vector<std::string> ys = all_values(cl, "--y");
@@ -44,6 +44,14 @@ int plot_command(const CommandLine& cl) {
   spec.log_x = cl.has_option("--log-x");
   spec.log_y = cl.has_option("--log-y");
   const bool points = cl.has_option("--points");
+  if (cl.has_option("--legend")) {
+    const std::string corner = cl.option("--legend");
+    if (corner == "top-right") spec.legend = viz::PlotSpec::Corner::TopRight;
+    else if (corner == "top-left") spec.legend = viz::PlotSpec::Corner::TopLeft;
+    else if (corner == "bottom-right") spec.legend = viz::PlotSpec::Corner::BottomRight;
+    else if (corner == "bottom-left") spec.legend = viz::PlotSpec::Corner::BottomLeft;
+    else throw InputError("--legend " + corner + ": expected top-right, top-left, bottom-right or bottom-left");
+  }
   if (cl.has_option("--size") && !viz::parse_size(cl.option("--size"), spec.width, spec.height))
     throw InputError("--size " + cl.option("--size") + ": expected WIDTHxHEIGHT in pixels, e.g. 1200x800");
   for (const std::string& file : cl.positional) {
