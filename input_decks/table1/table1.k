@@ -18,6 +18,10 @@ $     7     0.15875          80    1.3174
 $
 $ SS-302: RO 7.86 g/cm^3 (handbook; the table's masses imply 7.861), E 193 GPa = 1.93e12 dyn/cm^2,
 $ PR 0.29.  The run is a ring-down: the tip starts displaced by U0 and is released.
+$ Settling first (-D T_SETTLE=0.3): the tip is held at U0 for T_SETTLE while the spheres (placed
+$   at random, at rest) fall and come to rest on the cavity floor, then released; without it
+$   (T_SETTLE = 0, the default) the spheres' fall is part of the ring-down.  With settling, analyse
+$   from the release: pdamp ringdown OUTDIR --t0 0.3.
 $   pdamp check input_decks/table1/table1.k -D CONFIG=7
 $ ---------------------------------------------------------------------------------------------
 *UNITS
@@ -26,7 +30,9 @@ cm, g, s
 I CONFIG  , 7
 R U0      , 0.05
 R T_END   , 2.0
+R T_SETTLE, 0.0
 *PARAMETER_EXPRESSION
+R T_HOLD  , max(T_SETTLE, 1.0e-9)
 I N_PART  , choose(CONFIG+1, 0, 1, 2, 3, 5, 10, 24, 80)
 R DIAM    , choose(CONFIG+1, 0.635, 0.635, 0.555625, 0.47625, 0.396875, 0.3175, 0.238125, 0.15875)
 R RADIUS  , DIAM/2
@@ -56,6 +62,16 @@ $#      gx        gy        gz
 *INITIAL_DISPLACEMENT_NODE
 $#     nid        ux        uy        uz
          1       0.0       0.0       &U0
+$ The hold at U0 until T_HOLD (T_SETTLE, or a nanosecond: released at the first step).
+*BOUNDARY_PRESCRIBED_MOTION_NODE
+$#     nid       dof       vad      lcid        sf       vid     death     birth
+         1         3         2        90       &U0         0   &T_HOLD       0.0
+*DEFINE_CURVE
+$#    lcid
+        90
+$#                 a                   o
+                 0.0                 1.0
+               1.0e6                 1.0
 *CONTROL_TERMINATION
 $#  endtim
     &T_END

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The Table 1 ring-down study (docs/studies.md): each of the paper's eight configurations released
-# from U0 = 0.05 cm, then zeta of the whole decay and zeta against amplitude (dB re 1 g, the
-# paper's Figure 12) from the tip's acceleration. Outputs in build/studies/table1/, figures copied
+# The Table 1 ring-down study (docs/studies.md): each of the paper's eight configurations held at
+# U0 = 0.2 cm for 0.3 s while the spheres settle, then released (input_decks/studies/table1/
+# configs.csv), then zeta of the whole decay and zeta against amplitude (dB re 1 g, the
+# paper's Figure 12) from the tip's displacement (amplitudes as the mode's acceleration, w^2 |u|). Outputs in build/studies/table1/, figures copied
 # to docs/figures/. JOBS (default 2) rows run at once.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -14,8 +15,11 @@ labels=(equivalent-mass "1 x 0.635 cm" "2 x 0.556 cm" "3 x 0.476 cm" "5 x 0.397 
         "24 x 0.238 cm" "80 x 0.159 cm")
 : > "$out/zeta.txt"
 for c in 0 1 2 3 4 5 6 7; do
-  build/pdamp ringdown "$out/config$c" --node 1 --dof 3 --signal a --g 981 | tee "$out/config$c/ringdown.txt"
-  echo "config$c ${labels[$c]}: $(grep -E '^(zeta|frequency):' "$out/config$c/ringdown.txt" | tr '\n' ' ')" >> "$out/zeta.txt"
+  if build/pdamp ringdown "$out/config$c" --node 1 --dof 3 --signal u --g 981 --t0 0.3 > "$out/config$c/ringdown.txt" 2>&1; then
+    echo "config$c ${labels[$c]}: $(grep -E '^(zeta|frequency|r_squared):' "$out/config$c/ringdown.txt" | tr '\n' ' ')" >> "$out/zeta.txt"
+  else
+    echo "config$c ${labels[$c]}: $(cat "$out/config$c/ringdown.txt")" >> "$out/zeta.txt"
+  fi
 done
 args=()
 for c in 1 2 3 4 5 6 7; do args+=(--label "${labels[$c]}"); done

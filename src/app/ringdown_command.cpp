@@ -1,6 +1,7 @@
 #include "app/ringdown_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -68,10 +69,11 @@ int ringdown_command(const CommandLine& cl) {
   post::RingdownOptions options;
   // What 0 dB is, for the plots' labels: 1 in the deck's units of the signal, or 1 g.
   std::string db_reference = signal == "u" ? "1 length unit" : signal == "v" ? "1 length/time" : "1 length/time^2";
+  double g = 0.0;
   if (cl.has_option("--g")) {
-    if (signal != "a") throw InputError("--g: applies to an acceleration only (--signal a)");
-    options.reference = real_option(cl, "--g", true);
-    db_reference = "1 g";
+    g = real_option(cl, "--g", true);
+    options.reference = g;
+    db_reference = signal == "a" ? "1 g" : "1 g of the mode's acceleration";
   }
   if (cl.has_option("--t0")) options.start_time = real_option(cl, "--t0", false);
   if (cl.has_option("--trim")) {
@@ -102,7 +104,14 @@ int ringdown_command(const CommandLine& cl) {
   }
   const int dof = cl.has_option("--dof") ? whole_number_option(cl, "--dof") : post::most_moving_dof(history, node);
   const post::HistorySignal h = post::read_history_signal(history, node, dof, signal[0]);
-  const post::RingdownResult r = post::analyse_ringdown(h.t, h.x, options);
+  post::RingdownResult r = post::analyse_ringdown(h.t, h.x, options);
+  if (g > 0.0 && signal != "a") {
+    // Amplitudes as the mode's acceleration, w^2 |u| or w |v| in g, from a signal that the impacts'
+    // spikes leave clean (an accelerometer's trace of a particle damper is mostly those spikes).
+    const double w = 2.0 * M_PI * r.natural_frequency;
+    options.reference = signal == "u" ? g / (w * w) : g / w;
+    r = post::analyse_ringdown(h.t, h.x, options);
+  }
 
   const std::string ringdown_csv = (fs::path(dir) / "ringdown.csv").string();
   const std::string damping_csv = (fs::path(dir) / "damping_vs_amplitude.csv").string();

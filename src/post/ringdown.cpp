@@ -102,7 +102,10 @@ void fit_decay(RingdownResult& r, const RingdownOptions& options, double dt) {
   const std::size_t tail = std::max<std::size_t>((r.fit_last - r.fit_first) / 10, 3);
   const LineFit whole = fit_line(r.t, r.envelope_db, r.fit_first, r.fit_last);
   const LineFit end = fit_line(r.t, r.envelope_db, r.fit_last - tail, r.fit_last);
-  r.floor_reached = whole.slope < 0.0 && end.slope > 0.2 * whole.slope;
+  // A twentieth: a particle damper's tail, where the particles have stopped and only the
+  // structure's own damping is left, decays at a tenth of the average rate or so; it is a decay,
+  // not a floor.
+  r.floor_reached = whole.slope < 0.0 && end.slope > 0.05 * whole.slope;
   r.floor_db = 0.0;
   if (r.floor_reached) {
     r.floor_db = median(std::vector<double>(r.envelope_db.begin() + static_cast<long>(r.fit_last - tail),

@@ -80,7 +80,7 @@ struct RingdownResult {
 /// 3. trim trim_periods periods at each end;
 /// 4. the fit starts at the first sample whose envelope is within 1 dB of its largest value (the
 ///    release, or the top of an excitation), and ends at the noise floor: when the envelope's slope
-///    over the last 10 % of the trimmed record is less than a fifth of its slope over the whole, the
+///    over the last 10 % of the trimmed record is less than a twentieth of its slope over the whole, the
 ///    floor is the median of that last 10 % and the fit ends where the envelope first falls within
 ///    floor_margin_db of it; otherwise the fit runs to the trimmed end;
 /// 5. zeta from the straight-line fit of dB against t, fd from the phase slope over the same span;

@@ -117,7 +117,7 @@ TEST_CASE("pdamp frf and ringdown: bad arguments and missing files exit 2 naming
       {"ringdown", "exactly one output folder"},
       {"ringdown " + empty, "history.csv"},
       {"ringdown " + run + " --signal q", "--signal q"},
-      {"ringdown " + run + " --g 9.81", "--g"},
+      {"ringdown " + run + " --g 0", "--g 0"},
       {"ringdown " + run + " --signal a --g -1", "--g -1"},
       {"ringdown " + run + " --t0 soon", "--t0 soon"},
       {"ringdown " + run + " --window 0", "--window 0"},
@@ -135,4 +135,31 @@ TEST_CASE("pdamp frf and ringdown: bad arguments and missing files exit 2 naming
   const auto r = run_pdamp("frf " + empty, dir.path());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("history.csv"));
+}
+
+TEST_CASE("pdamp ringdown --signal u --g: amplitudes in dB re 1 g of the mode's acceleration, w^2 |u|", "[post][cli]") {
+  TempDir dir;
+  dir.write("run/history.csv", synthetic_history());
+  const auto r = run_pdamp("ringdown '" + (dir.path() / "run").string() + "' --node 4 --dof 2 --signal u --g 9.81 --plot no",
+                           dir.path());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  auto k = keys(r.out);
+  CHECK_THAT(k["db_reference"], Contains("1 g"));
+  const double w = 2 * M_PI * std::stod(k["natural_frequency"]);
+  CHECK(w == Approx(2 * M_PI * 25.0).epsilon(1e-4));
+  const pdamp::post::CsvTable table =
+      pdamp::post::read_csv_table((dir.path() / "run" / "damping_vs_amplitude.csv").string(), {"amplitude", "amplitude_db"});
+  REQUIRE(table.rows() > 10);
+  for (std::size_t i = 0; i < table.rows(); ++i)
+    CHECK(table.column("amplitude_db")[i] ==
+          Approx(20 * std::log10(w * w * table.column("amplitude")[i] / 9.81)).margin(1e-9));
+  // The first window against the synthetic envelope 1e-3 exp(-zeta wn t) at the window's middle:
+  // 1e-3 (2 pi 25)^2 / 9.81 = 2.5 g (+8 dB) at release.
+  const pdamp::post::CsvTable windows =
+      pdamp::post::read_csv_table((dir.path() / "run" / "damping_vs_amplitude.csv").string(), {"t_start", "t_end"});
+  const double mid = 0.5 * (windows.column("t_start")[0] + windows.column("t_end")[0]);
+  const double wn = 2 * M_PI * 25.0;
+  CHECK(table.column("amplitude_db")[0] ==
+        Approx(20 * std::log10(1e-3 * std::exp(-0.01 * wn * mid) * wn * wn / 9.81)).margin(0.05));
 }
