@@ -211,9 +211,12 @@ int batch_command(const CommandLine& cl) {
       status = signal ? 128 + signal : not_ok ? 1 : 0;
       const std::string summary_path = out_dir + "/summary.csv";
       {
-        std::ofstream out(summary_path, std::ios::binary);
+        // Temporary name, then rename: a summary.csv that exists is whole.
+        std::ofstream out(summary_path + ".tmp", std::ios::binary);
         out << summary_csv(table, nodes, all);
-        if (!out) throw RunError("cannot write " + summary_path);
+        out.close();
+        if (!out) throw RunError("cannot write " + summary_path + ".tmp");
+        fs::rename(summary_path + ".tmp", summary_path);
       }
       write_batch_log(out_dir + "/batch.log", deck, table, out_dir, ranks.size(), ranks.mpi(), jobs, all,
                       validate_seconds, seconds_since(run_start), status);

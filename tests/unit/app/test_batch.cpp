@@ -158,6 +158,19 @@ TEST_CASE("batch: every row in its folder, -j1 and -j2 give the same summary, a 
   for (const char* c : {"1.peak_ux", "1.peak_uy", "2.peak_ux", "2.peak_uz", "frequency", "w_external", "e_dashpot",
                         "e_pp_normal", "e_pp_friction", "e_pw_normal", "e_pw_friction"})
     s.column(c);
+  // The total dissipated is the sum of the mechanisms; the second half's share of it is part of it.
+  for (std::size_t r : {1, 2, 4}) {
+    INFO("row " << r);
+    double sum = 0.0;
+    for (const char* c : {"e_dashpot", "e_pp_normal", "e_pp_friction", "e_pw_normal", "e_pw_friction"})
+      sum += std::stod(s.at(r, c));
+    const double total = std::stod(s.at(r, "e_dissipated")), late = std::stod(s.at(r, "e_dissipated_second_half"));
+    CHECK(total > 0.0);
+    CHECK(total == Approx(sum).epsilon(1e-14));
+    CHECK(late >= -1e-12 * total);
+    CHECK(late < total);
+  }
+  CHECK(s.at(3, "e_dissipated") == "");
   // Timings only in batch.log.
   CHECK_THAT(summary, !Catch::Contains(" s,"));
   CHECK_THAT(read_file(out / "batch.log"), Catch::Contains("row 3 (unstable): failed") && Catch::Contains(" s, rank 0"));
