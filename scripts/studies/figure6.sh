@@ -11,7 +11,7 @@ out=build/studies/figure6
 figures=docs/figures
 mkdir -p "$figures"
 tables=input_decks/studies/figure6
-declare -A table=([a]=bare [b]=particles [c]=particles [d]=bare)
+declare -A table=([a]=bare [b]=one_sphere [c]=particles [d]=bare)
 declare -A deck=([a]=figure6a_bare_beam [b]=figure6b_one_sphere [c]=figure6c_64_spheres [d]=figure6d_added_mass)
 for k in a d b c; do
   build/pdamp batch "input_decks/paper/${deck[$k]}.k" --table "$tables/${table[$k]}.csv" -o "$out/$k" -j "${JOBS:-2}"

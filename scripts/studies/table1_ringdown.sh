@@ -15,7 +15,7 @@ labels=(equivalent-mass "1 x 0.635 cm" "2 x 0.556 cm" "3 x 0.476 cm" "5 x 0.397 
         "24 x 0.238 cm" "80 x 0.159 cm")
 : > "$out/zeta.txt"
 for c in 0 1 2 3 4 5 6 7; do
-  if build/pdamp ringdown "$out/config$c" --node 1 --dof 3 --signal u --g 981 --t0 0.3 > "$out/config$c/ringdown.txt" 2>&1; then
+  if build/pdamp ringdown "$out/config$c" --node 1 --dof 3 --signal u --g 981 --t0 0.3 --trim 2 --window 5 > "$out/config$c/ringdown.txt" 2>&1; then
     echo "config$c ${labels[$c]}: $(grep -E '^(zeta|frequency|r_squared):' "$out/config$c/ringdown.txt" | tr '\n' ' ')" >> "$out/zeta.txt"
   else
     echo "config$c ${labels[$c]}: $(cat "$out/config$c/ringdown.txt")" >> "$out/zeta.txt"

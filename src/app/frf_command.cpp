@@ -75,12 +75,12 @@ void write_frf_csv(const SweepFrf& r) {
   const std::string path = (fs::path(r.dir) / "frf.csv").string();
   std::ofstream out(path);
   out << "freq,amplitude,phase,force_amplitude,receptance,settled_from,settled,settled_periods,dwell_periods,"
-         "fit_residual,offset\n";
+         "fit_residual,offset,scatter\n";
   for (const post::FrfPoint& p : r.frf.points)
     out << format_real(p.frequency) << "," << format_real(p.amplitude) << "," << format_real(p.phase_deg) << ","
         << format_real(p.force_amplitude) << "," << format_real(p.receptance) << "," << format_real(p.settled_from)
         << "," << (p.settled ? 1 : 0) << "," << p.settled_periods << "," << p.dwell_periods << ","
-        << format_real(p.fit_residual) << "," << format_real(p.offset) << "\n";
+        << format_real(p.fit_residual) << "," << format_real(p.offset) << "," << format_real(p.scatter) << "\n";
   out.flush();
   if (!out) throw RunError("cannot write " + path);
 }

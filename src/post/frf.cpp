@@ -59,17 +59,34 @@ SettledSpan find_settled_start(const std::vector<double>& t, const std::vector<d
       throw InputError(describe(d) + ": history.csv has " + std::to_string(p.starts[j + 1] - p.starts[j]) +
                        " samples in a forcing period; at least 4 are needed (make *DATABASE_NODOUT DT at most " +
                        format_significant(0.25 / d.frequency, 3) + ")");
-  const std::complex<double> ref =
-      phasor(fit_sine(t, x, p.starts[s.periods - reference], p.starts[s.periods], p.omega, d.t_start));
-  const double allowed = options.settle_tolerance * std::abs(ref);
-  std::size_t first = s.periods;
-  while (first > 0) {
-    const SineFit f = fit_sine(t, x, p.starts[first - 1], p.starts[first], p.omega, d.t_start);
-    if (std::abs(phasor(f) - ref) > allowed) break;
-    --first;
+  // Blocks of `reference` periods counted back from the end of the dwell; the last is the reference.
+  const std::size_t m = reference;
+  const std::size_t blocks = s.periods / m;
+  auto block_fit = [&](std::size_t k) {  // block k: periods [periods - (k + 1) m, periods - k m)
+    return phasor(fit_sine(t, x, p.starts[s.periods - (k + 1) * m], p.starts[s.periods - k * m], p.omega, d.t_start));
+  };
+  const std::complex<double> ref = block_fit(0);
+  // The steady response's own period-to-period scatter (zero for a linear structure, a few per cent
+  // for rattling particles): each period's phasor about its block's, over the last two blocks.
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < std::min<std::size_t>(blocks, 2); ++k) {
+    const std::complex<double> mean = k == 0 ? ref : block_fit(k);
+    for (std::size_t j = s.periods - (k + 1) * m; j < s.periods - k * m; ++j) {
+      sum += std::norm(phasor(fit_sine(t, x, p.starts[j], p.starts[j + 1], p.omega, d.t_start)) - mean);
+      ++count;
+    }
   }
-  s.settled = first + reference <= s.periods;
-  s.first_period = s.settled ? first : s.periods / 2;
+  s.scatter = std::abs(ref) > 0.0 ? std::sqrt(sum / static_cast<double>(count)) / std::abs(ref) : 0.0;
+  // A block agrees with the reference when their difference is within the tolerance or within what
+  // the scatter alone makes of a block mean (noise_factor standard deviations of it).
+  const double allowed =
+      std::abs(ref) * std::max(options.settle_tolerance,
+                               options.noise_factor * s.scatter * std::sqrt(2.0 / static_cast<double>(m)));
+  std::size_t agreeing = 0;
+  while (agreeing + 1 < blocks && std::abs(block_fit(agreeing + 1) - ref) <= allowed) ++agreeing;
+  s.settled = agreeing >= 1;
+  s.first_period = s.settled ? s.periods - (agreeing + 1) * m : s.periods / 2;
   return s;
 }
 
@@ -95,6 +112,7 @@ FrfPoint analyse_dwell(const std::vector<double>& t, const std::vector<double>& 
   r.settled_periods = s.periods - s.first_period;
   r.dwell_periods = s.periods;
   r.settled = s.settled;
+  r.scatter = s.scatter;
   r.fit_residual = f.amplitude > 0.0 ? f.rms_residual / f.amplitude : 0.0;
   return r;
 }

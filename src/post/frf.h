@@ -10,12 +10,14 @@
 namespace pdamp::post {
 
 struct FrfOptions {
-  /// A forcing period is settled when its own fitted phasor (a + b cos + c sin over that one period)
-  /// is within this fraction of the reference phasor's magnitude (1 % of amplitude is also about
-  /// 0.6 degrees of phase).
+  /// Two block fits agree when their phasors differ by at most this fraction of the reference's
+  /// magnitude (1 % of amplitude is also about 0.6 degrees of phase), or by what the response's own
+  /// scatter explains (noise_factor below), whichever is larger.
   double settle_tolerance = 0.01;
-  /// The reference: the fit over the last max(min_settled_periods, ceil(reference_fraction
-  /// periods)) periods of the dwell, which is also the shortest settled part accepted.
+  /// Standard deviations of the difference of two block means that the scatter alone explains.
+  double noise_factor = 3.0;
+  /// The block: max(min_settled_periods, ceil(reference_fraction periods)) whole periods; the last
+  /// block of the dwell is the reference.
   int min_settled_periods = 3;
   double reference_fraction = 0.1;
 };
@@ -25,15 +27,20 @@ struct SettledSpan {
   std::size_t first_period = 0;  ///< the settled part is forcing periods [first_period, periods)
   std::size_t periods = 0;       ///< whole forcing periods in the dwell
   bool settled = false;          ///< false: no settled part was found; first_period = periods / 2
+  double scatter = 0.0;          ///< rms of single periods' phasors about their block's, over |reference| (-)
 };
 
 /// The settled rule. The dwell [t_start, t_end) is cut into its whole forcing periods (the partial
-/// period at its end is dropped); each period's samples are fitted on their own. Walking back from
-/// the last period, the settled part extends while each period's phasor stays within
-/// settle_tolerance of the reference's; it must hold at least the reference's periods. When it
-/// does not (the transient outlasts the dwell, or a rattling particle response never repeats), the
-/// second half of the dwell is used and `settled` is false. Throws InputError when a period holds
-/// fewer than 4 samples or the dwell fewer than the reference's periods + 1.
+/// period at its end is dropped) and, counting back from its end, into blocks of m periods; each
+/// block is fitted on its own, the last is the reference. The scatter s is the rms of the single
+/// periods' phasors about their block's over the last two blocks, relative to the reference: zero
+/// for a linear structure in steady state, a few per cent for rattling particles, whose steady
+/// state is stationary rather than periodic. Walking back from the reference, a block belongs to
+/// the settled part while its phasor is within max(settle_tolerance, noise_factor s sqrt(2 / m)) of
+/// the reference's (a transient is a trend across blocks; the scatter of a block mean is s /
+/// sqrt(m)). The dwell is settled when at least the block before the reference agrees; otherwise
+/// (the transient outlasts the dwell) the second half of the dwell is used and `settled` is false.
+/// Throws InputError when a period holds fewer than 4 samples or the dwell fewer than m + 1 periods.
 SettledSpan find_settled_start(const std::vector<double>& t, const std::vector<double>& x, const Dwell& dwell,
                                const FrfOptions& options = {});
 
@@ -52,6 +59,7 @@ struct FrfPoint {
   std::size_t settled_periods = 0;  ///< whole forcing periods fitted
   std::size_t dwell_periods = 0;    ///< whole forcing periods in the dwell
   bool settled = false;             ///< see SettledSpan
+  double scatter = 0.0;             ///< see SettledSpan
   double fit_residual = 0.0;        ///< rms of response - fit over the fitted part, over amplitude (-)
 };
 

@@ -105,11 +105,15 @@ void fit_decay(RingdownResult& r, const RingdownOptions& options, double dt) {
   // A twentieth: a particle damper's tail, where the particles have stopped and only the
   // structure's own damping is left, decays at a tenth of the average rate or so; it is a decay,
   // not a floor.
-  r.floor_reached = whole.slope < 0.0 && end.slope > 0.05 * whole.slope;
+  // And a floor lies far below the top (twice the margin): a record that decays by a few dB only,
+  // with a flat stretch at its end, has not reached one.
+  const double tail_db = median(std::vector<double>(r.envelope_db.begin() + static_cast<long>(r.fit_last - tail),
+                                                    r.envelope_db.begin() + static_cast<long>(r.fit_last)));
+  r.floor_reached =
+      whole.slope < 0.0 && end.slope > 0.05 * whole.slope && top - tail_db >= 2.0 * options.floor_margin_db;
   r.floor_db = 0.0;
   if (r.floor_reached) {
-    r.floor_db = median(std::vector<double>(r.envelope_db.begin() + static_cast<long>(r.fit_last - tail),
-                                            r.envelope_db.begin() + static_cast<long>(r.fit_last)));
+    r.floor_db = tail_db;
     std::size_t stop = r.fit_first;
     while (stop < r.fit_last && r.envelope_db[stop] > r.floor_db + options.floor_margin_db) ++stop;
     if (stop < r.fit_first + two_periods)

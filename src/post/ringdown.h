@@ -80,9 +80,10 @@ struct RingdownResult {
 /// 3. trim trim_periods periods at each end;
 /// 4. the fit starts at the first sample whose envelope is within 1 dB of its largest value (the
 ///    release, or the top of an excitation), and ends at the noise floor: when the envelope's slope
-///    over the last 10 % of the trimmed record is less than a twentieth of its slope over the whole, the
-///    floor is the median of that last 10 % and the fit ends where the envelope first falls within
-///    floor_margin_db of it; otherwise the fit runs to the trimmed end;
+///    over the last 10 % of the trimmed record is less than a twentieth of its slope over the whole
+///    and the median of that last 10 % lies at least 2 floor_margin_db below the top, that median is
+///    the floor and the fit ends where the envelope first falls within floor_margin_db of it;
+///    otherwise the fit runs to the trimmed end;
 /// 5. zeta from the straight-line fit of dB against t, fd from the phase slope over the same span;
 /// 6. the same two fits in windows of window_periods sliding by window_step_periods over the fit span.
 /// Throws InputError when the record is too short (fewer than 2 trim_periods + 2 periods), sampled

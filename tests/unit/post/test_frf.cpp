@@ -46,13 +46,15 @@ TEST_CASE("frf: the settled part starts where the transient has decayed to the t
   const SettledSpan s = find_settled_start(t, x, d);
   CHECK(s.periods == 40);
   CHECK(s.settled);
-  // The transient is 1 % of X at s = ln(B / (0.01 X)) / sigma = 0.66 s: period 13.2 of 40. A
-  // one-period fit projects only part of the transient onto the forcing frequency, so it passes the
-  // test a period or two earlier.
+  // The transient is 1 % of X at s = ln(B / (0.01 X)) / sigma = 0.66 s: period 13.2 of 40. The
+  // settled part is whole blocks of 4 periods, and a block's fit projects only part of a transient
+  // at another frequency onto the forcing frequency, so it passes a block or two earlier; what
+  // matters, the fitted amplitude below, stays within 2e-3.
   const double expected = std::log(B / (0.01 * X)) / sigma * f;
   INFO("settled from period " << s.first_period << ", the 1 % point is at " << expected);
-  CHECK(static_cast<double>(s.first_period) <= expected + 1.0);
-  CHECK(static_cast<double>(s.first_period) >= expected - 4.0);
+  CHECK(static_cast<double>(s.first_period) <= expected + 4.0);
+  CHECK(static_cast<double>(s.first_period) >= expected - 8.0);
+  CHECK(s.scatter < 1e-3);  // the transient's trace in single periods of the last two blocks
 
   const FrfPoint p = analyse_dwell(t, x, d);
   CHECK(p.settled);
@@ -175,4 +177,41 @@ TEST_CASE("frf: sweep.csv errors name the file and the line", "[post][frf]") {
   CHECK_THAT(message(""), Contains("no dwells"));
   const std::string no_column = dir.write("n.csv", "step,frequency,t_start\n0,1,0\n");
   CHECK_THROWS_WITH(read_sweep_dwells(no_column), Contains("n.csv") && Contains("t_end"));
+}
+
+TEST_CASE("frf: a steady but irregular response (rattling particles) is settled; a trend is not", "[post][frf]") {
+  // Steady X sin(force phase - lag) with a period-to-period amplitude jitter of 5 % (random, fixed
+  // seed): stationary, not periodic. With the 1 % tolerance alone it would never settle.
+  const double f = 25.0, w = 2 * M_PI * f, X = 1e-3, lag = 0.4;
+  std::vector<double> t, x, y;
+  unsigned state = 12345u;
+  auto uniform = [&] {  // a small LCG: the same jitter on every machine
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0 - 0.5;
+  };
+  double jitter = 0.0;
+  for (int i = 0; i < 100 * 40; ++i) {  // 100 periods of 40 samples
+    const double s = i / (f * 40);
+    if (i % 40 == 0) jitter = 0.05 * std::sqrt(12.0) * uniform();  // rms 5 %
+    t.push_back(s);
+    x.push_back(X * (1.0 + jitter) * std::sin(w * s - lag));
+    // The same with a slow rise over the dwell (a transient): 30 % -> 0 % below X at the end.
+    y.push_back(x.back() * (1.0 - 0.3 * std::exp(-s / 1.0)));
+  }
+  const Dwell d = dwell(f, 0.0, 4.0, 1.0, 0.0);
+  const SettledSpan steady = find_settled_start(t, x, d);
+  CHECK(steady.scatter == Approx(0.05).epsilon(0.3));
+  CHECK(steady.settled);
+  CHECK(steady.first_period <= 20);  // most of the dwell
+  const FrfPoint p = analyse_dwell(t, x, d);
+  CHECK(p.amplitude == Approx(X).epsilon(0.02));
+  CHECK(p.phase_deg == Approx(-lag * 180 / M_PI).margin(1.0));
+  // The rise is 30 % e^(-s). Blocks are 10 periods (0.4 s); a block agrees with the last within
+  // 3 x 5 % x sqrt(2 / 10) = 6.7 %, so the early part (9 % short at s = 1.2 s, 30 % at the start)
+  // is left out, and what a 5 % jitter cannot tell from noise is kept: the fit is then at most a
+  // few per cent low (2.6 % expected), against 10 % over the whole dwell.
+  const SettledSpan rising = find_settled_start(t, y, d);
+  CHECK(rising.first_period >= 30);
+  const FrfPoint q = analyse_dwell(t, y, d);
+  CHECK(q.amplitude == Approx(X).epsilon(0.04));
 }
