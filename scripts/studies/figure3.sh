@@ -11,5 +11,7 @@ mkdir -p "$figures"
 build/pdamp run input_decks/paper/figure3_settling.k -o "$out"
 build/pdamp render "$out" --size 960x720
 for k in 000000 000002 000005 000020; do cp "$out/render/frame_$k.png" "$figures/figure3_frame_$k.png"; done
-build/pdamp plot "$out/energy.csv" --x t --y ke_particles --log-y --title "Figure 3: 64 spheres settling" \
+# The spheres start at rest: the first row's kinetic energy is 0, which a log axis cannot show.
+awk -F, 'NR == 1 || $2 > 0' "$out/energy.csv" > "$out/energy_moving.csv"
+build/pdamp plot "$out/energy_moving.csv" --x t --y ke_particles --log-y --title "Figure 3: 64 spheres settling" \
   --x-label "time (s)" --y-label "particle kinetic energy (lbf in)" -o "$figures/figure3_kinetic_energy.png"
