@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numeric>
 #include <optional>
@@ -21,7 +22,7 @@ namespace {
 constexpr unsigned kGzipLevel = 4;
 constexpr hsize_t kSeriesChunk = 512;     // rows per chunk of a /history or /energy column
 constexpr hsize_t kFrameChunk = 16384;    // particles per chunk of a frame dataset
-constexpr std::chrono::milliseconds kFlushEvery{1000};  // wall time between flushes, at most (one per output)
+constexpr std::chrono::milliseconds kFlushEvery{1000};  // wall time between updates of results.h5, at least
 
 /// The unit labels of the deck (`*UNITS`), or the words length, mass, time when it has none.
 struct UnitLabels {
@@ -88,7 +89,7 @@ h5::Handle extendable(hid_t loc, const std::string& name, hid_t file_type, int r
       H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), "create " + name));
 }
 
-/// A growing 1-D Float64 dataset: one value appended per output.
+/// A growing 1-D Float64 dataset, appended to a block of values at a time.
 class Series {
  public:
   Series(hid_t loc, const std::string& name, const std::string& units) : name_(name) {
@@ -96,29 +97,33 @@ class Series {
     dataset_ = extendable(loc, name, H5T_IEEE_F64LE, 1, dims, chunk);
     string_attribute(dataset_.get(), "units", units);
   }
-  /// An existing series of a stopped run, cut back to its first `keep_rows` values (a restart).
-  Series(hid_t loc, const std::string& name, hsize_t keep_rows) : name_(name), rows_(keep_rows) {
+  /// An existing series; `keep_rows` >= 0 cuts it back to its first keep_rows values (a restart).
+  Series(hid_t loc, const std::string& name, long long keep_rows) : name_(name) {
     const hid_t id = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
-    if (id < 0) throw RunError("restart: results.h5 has no dataset " + name);
+    if (id < 0) throw RunError("results.h5 has no dataset " + name);
     dataset_ = h5::dataset(id);
     h5::Handle space = h5::dataspace(checked(H5Dget_space(id), "space of " + name));
     hsize_t dims[1] = {0};
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-    if (dims[0] < keep_rows)
-      throw RunError("restart: results.h5 " + name + " has " + std::to_string(dims[0]) +
-                     " rows, the restart file expects " + std::to_string(keep_rows));
-    const hsize_t size[1] = {keep_rows};
+    rows_ = dims[0];
+    if (keep_rows < 0) return;
+    if (rows_ < static_cast<hsize_t>(keep_rows))
+      throw RunError("restart: results.h5 " + name + " has " + std::to_string(rows_) + " rows, the restart file expects " +
+                     std::to_string(keep_rows));
+    rows_ = static_cast<hsize_t>(keep_rows);
+    const hsize_t size[1] = {rows_};
     checked(H5Dset_extent(id, size), "cut back", name);
   }
-  void append(double value) {
-    const hsize_t size[1] = {rows_ + 1}, start[1] = {rows_}, count[1] = {1};
+  void append(const std::vector<double>& values) {
+    if (values.empty()) return;
+    const hsize_t size[1] = {rows_ + values.size()}, start[1] = {rows_}, count[1] = {values.size()};
     checked(H5Dset_extent(dataset_.get(), size), "extend", name_);
     h5::Handle file_space = h5::dataspace(checked(H5Dget_space(dataset_.get()), "space of " + name_));
     checked(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), "select in", name_);
     h5::Handle mem_space = h5::dataspace(checked(H5Screate_simple(1, count, nullptr), "memory space"));
-    checked(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, &value),
+    checked(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
             "write", name_);
-    ++rows_;
+    rows_ += values.size();
   }
 
  private:
@@ -127,7 +132,7 @@ class Series {
   hsize_t rows_ = 0;
 };
 
-/// A group of Series, one per column, appended row by row.
+/// A group of Series, one per column.
 class Table {
  public:
   Table(hid_t file, const char* name, const std::vector<ColumnName>& columns, const UnitLabels& units) {
@@ -135,16 +140,21 @@ class Table {
     series_.reserve(columns.size());
     for (const ColumnName& c : columns) series_.emplace_back(group_.get(), c.name, units.of(c.quantity));
   }
-  /// The table of a stopped run, cut back to `keep_rows` rows (a restart).
-  Table(hid_t file, const char* name, const std::vector<ColumnName>& columns, hsize_t keep_rows) {
+  /// An existing table; `keep_rows` >= 0 cuts it back to keep_rows rows (a restart).
+  Table(hid_t file, const char* name, const std::vector<ColumnName>& columns, long long keep_rows) {
     const hid_t id = H5Gopen2(file, name, H5P_DEFAULT);
-    if (id < 0) throw RunError(std::string("restart: results.h5 has no group ") + name);
+    if (id < 0) throw RunError(std::string("results.h5 has no group ") + name);
     group_ = h5::group(id);
     series_.reserve(columns.size());
     for (const ColumnName& c : columns) series_.emplace_back(group_.get(), c.name, keep_rows);
   }
-  void append(const std::vector<double>& row) {
-    for (size_t k = 0; k < series_.size(); ++k) series_[k].append(row[k]);
+  /// Appends `rows` (each one value per column).
+  void append(const std::vector<std::vector<double>>& rows) {
+    std::vector<double> column(rows.size());
+    for (size_t k = 0; k < series_.size(); ++k) {
+      for (size_t r = 0; r < rows.size(); ++r) column[r] = rows[r][k];
+      series_[k].append(column);
+    }
   }
 
  private:
@@ -167,30 +177,117 @@ std::string deck_text(const std::string& path) {
   return s.str();
 }
 
+/// One frame as it goes into /frames/NNNNNN: the particles in node order.
+struct FrameData {
+  double time = 0.0;
+  std::vector<int> ids;
+  std::vector<double> radius, position, velocity, angular_velocity, force;  // 3 per particle for vectors
+};
+
+/// results.h5 is never written in place. Each update (the start, every flush, the end) copies it to
+/// results.h5.tmp, opens the copy, appends, closes it and renames it over results.h5. A reader that
+/// opens results.h5 gets a closed, whole file (the one before or the one after an update, never one
+/// half-written), and keeps reading it undisturbed; a run killed at any moment leaves a whole
+/// results.h5 (and maybe a stale .tmp). The copy costs time in proportion to the file: updates come
+/// at most once a second, and at most once per 20 times the last update's duration (5 % of the run).
 class Hdf5Writer : public OutputWriter {
  public:
-  /// `resume_count` >= 0: a restart; the stopped run's file is reopened and cut back to that
-  /// many outputs.
+  /// `resume_count` >= 0: a restart; the stopped run's file is cut back to that many outputs.
   Hdf5Writer(const Model& model, const std::string& out_dir, const std::string& version, long long resume_count)
-      : model_(model), path_(out_dir + "/results.h5"), units_(model.units), columns_(history_columns(model)) {
-    h5::Handle fapl = h5::plist(checked(H5Pcreate(H5P_FILE_ACCESS), "file access properties"));
-#if H5_VERSION_GE(1, 10, 7)
-    // No lock held while the run writes: h5dump and h5py may open the file between outputs.
-    checked(H5Pset_file_locking(fapl.get(), false, true), "disable file locking of", path_);
-#endif
-    if (resume_count >= 0)
-      reopen(fapl.get(), static_cast<hsize_t>(resume_count));
-    else
-      create(fapl.get(), version);
-    set_string_attribute(file_.get(), "run_status", "running");
-    flush();
+      : model_(model),
+        path_(out_dir + "/results.h5"),
+        temporary_(path_ + ".tmp"),
+        units_(model.units),
+        columns_(history_columns(model)) {
+    if (resume_count >= 0) {
+      update([&](hid_t file) {
+        cut_back(file, resume_count);
+        set_string_attribute(file, "run_status", "running");
+      });
+    } else {
+      h5::Handle file = create(version);
+      set_string_attribute(file.get(), "run_status", "running");
+      commit(file);
+    }
   }
 
-  void create(hid_t fapl, const std::string& version) {
-    const hid_t id = H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    if (id < 0) throw RunError("cannot create " + path_);
-    file_ = h5::file(id);
-    const hid_t root = file_.get();
+  /// Writes what it still holds; close() is where errors are reported, a destructor cannot.
+  ~Hdf5Writer() override {
+    try {
+      flush();
+    } catch (const std::exception&) {
+    }
+  }
+
+  double interval() const override { return model_.outputs.hdf5_interval; }
+
+  void write(const ExplicitSolver& run) override {
+    history_row(run, columns_, row_);
+    pending_history_.push_back(row_);
+    energy_row(run, row_);
+    pending_energy_.push_back(row_);
+    pending_frames_.push_back(frame(run));
+    // Written now unless the last update is recent (see the class comment); flush() (the end of the
+    // run, a failure, a restart file) always writes.
+    if (std::chrono::steady_clock::now() - last_update_ >= next_gap_) flush();
+  }
+
+  void flush() override {
+    if (pending_frames_.empty()) return;
+    update([&](hid_t file) { append_pending(file); });
+  }
+
+  void close(RunEnd end) override {
+    update([&](hid_t file) {
+      append_pending(file);
+      set_string_attribute(file, "run_status",
+                           end == RunEnd::Finished ? "finished" : end == RunEnd::Failed ? "failed" : "interrupted");
+    });
+  }
+
+ private:
+  /// Writers take no HDF5 file lock: a reader holding the file open must never make the run fail.
+  h5::Handle access_properties() const {
+    h5::Handle fapl = h5::plist(checked(H5Pcreate(H5P_FILE_ACCESS), "file access properties"));
+#if H5_VERSION_GE(1, 10, 7)
+    checked(H5Pset_file_locking(fapl.get(), false, true), "disable file locking of", path_);
+#endif
+    return fapl;
+  }
+
+  /// Copy, edit the copy, rename it over results.h5 (the class comment says why).
+  template <typename Edit>
+  void update(Edit&& edit) {
+    const auto start = std::chrono::steady_clock::now();
+    std::error_code ec;
+    std::filesystem::copy_file(path_, temporary_, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) throw RunError("cannot copy " + path_ + " to " + temporary_ + ": " + ec.message() + " (disk full?)");
+    h5::Handle fapl = access_properties();
+    const hid_t id = H5Fopen(temporary_.c_str(), H5F_ACC_RDWR, fapl.get());
+    if (id < 0) throw RunError("cannot open " + temporary_ + " to append to it");
+    h5::Handle file = h5::file(id);
+    edit(file.get());
+    commit(file);
+    last_update_ = std::chrono::steady_clock::now();
+    next_gap_ = std::max<std::chrono::steady_clock::duration>(kFlushEvery, 20 * (last_update_ - start));
+  }
+
+  /// Flushes (where a full disk shows), closes and renames the temporary file to results.h5.
+  void commit(h5::Handle& file) {
+    checked(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush", temporary_);
+    file.reset();
+    std::error_code ec;
+    std::filesystem::rename(temporary_, path_, ec);
+    if (ec) throw RunError("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
+  }
+
+  /// results.h5.tmp made afresh with its layout and root attributes.
+  h5::Handle create(const std::string& version) const {
+    h5::Handle fapl = access_properties();
+    const hid_t id = H5Fcreate(temporary_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+    if (id < 0) throw RunError("cannot create " + temporary_);
+    h5::Handle file = h5::file(id);
+    const hid_t root = file.get();
     string_attribute(root, "title", model_.title);
     string_attribute(root, "units", "length " + units_.length + ", mass " + units_.mass + ", time " + units_.time);
     string_attribute(root, "units_length", units_.length);
@@ -199,99 +296,87 @@ class Hdf5Writer : public OutputWriter {
     string_attribute(root, "pdamp_version", version);
     string_attribute(root, "deck_path", model_.deck_path);
     string_attribute(root, "deck", deck_text(model_.deck_path));
-    history_.emplace(root, "/history", history_column_names(columns_), units_);
-    energy_.emplace(root, "/energy", energy_column_names(), units_);
-    frames_ = h5::group(checked(H5Gcreate2(root, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames"));
-    frame_times_.emplace(frames_.get(), "time", units_.time);
+    { Table history(root, "/history", history_column_names(columns_), units_); }
+    { Table energy(root, "/energy", energy_column_names(), units_); }
+    h5::Handle frames = h5::group(checked(H5Gcreate2(root, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames"));
+    { Series times(frames.get(), "time", units_.time); }
+    return file;
   }
 
-  void reopen(hid_t fapl, hsize_t keep) {
-    const hid_t id = H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl);
-    if (id < 0) throw RunError("restart: cannot open " + path_ + " (the stopped run's results.h5) for writing");
-    file_ = h5::file(id);
-    const hid_t root = file_.get();
-    history_.emplace(root, "/history", history_column_names(columns_), keep);
-    energy_.emplace(root, "/energy", energy_column_names(), keep);
-    const hid_t frames = H5Gopen2(root, "/frames", H5P_DEFAULT);
-    if (frames < 0) throw RunError("restart: results.h5 has no group /frames");
-    frames_ = h5::group(frames);
-    frame_times_.emplace(frames_.get(), "time", keep);
+  /// The stopped run's file cut back to its first `keep` outputs (a restart).
+  void cut_back(hid_t root, long long keep) {
+    { Table history(root, "/history", history_column_names(columns_), keep); }
+    { Table energy(root, "/energy", energy_column_names(), keep); }
+    const hid_t frames_id = H5Gopen2(root, "/frames", H5P_DEFAULT);
+    if (frames_id < 0) throw RunError("restart: results.h5 has no group /frames");
+    h5::Handle frames = h5::group(frames_id);
+    { Series times(frames.get(), "time", keep); }
     // Frames written after the restart point go; the continued run writes them again.
-    for (hsize_t k = keep;; ++k) {
-      const std::string name = frame_name(static_cast<long long>(k));
-      if (H5Lexists(frames_.get(), name.c_str(), H5P_DEFAULT) <= 0) break;
-      checked(H5Ldelete(frames_.get(), name.c_str(), H5P_DEFAULT), "delete frame", name);
+    for (long long k = keep;; ++k) {
+      const std::string name = frame_name(k);
+      if (H5Lexists(frames.get(), name.c_str(), H5P_DEFAULT) <= 0) break;
+      checked(H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT), "delete frame", name);
     }
-    frame_count_ = static_cast<long long>(keep);
+    frame_count_ = keep;
   }
 
-  ~Hdf5Writer() override {
-    // Datasets and groups first, then the file (the optional members reset explicitly, the file last).
-    frame_times_.reset();
-    frames_.reset();
-    energy_.reset();
-    history_.reset();
-    if (file_.valid()) H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
-    file_.reset();
+  /// The outputs since the last update.
+  void append_pending(hid_t file) {
+    if (pending_frames_.empty()) return;
+    Table(file, "/history", history_column_names(columns_), -1).append(pending_history_);
+    Table(file, "/energy", energy_column_names(), -1).append(pending_energy_);
+    h5::Handle frames = h5::group(checked(H5Gopen2(file, "/frames", H5P_DEFAULT), "open /frames"));
+    std::vector<double> times;
+    for (const FrameData& f : pending_frames_) {
+      write_frame(frames.get(), f);
+      times.push_back(f.time);
+    }
+    Series(frames.get(), "time", -1).append(times);
+    pending_history_.clear();
+    pending_energy_.clear();
+    pending_frames_.clear();
   }
 
-  double interval() const override { return model_.outputs.hdf5_interval; }
-
-  void write(const ExplicitSolver& run) override {
-    history_row(run, columns_, row_);
-    history_->append(row_);
-    energy_row(run, row_);
-    energy_->append(row_);
-    write_frame(run);
-    // Flushed now unless the last flush is under a second old: a file rewritten every few
-    // milliseconds is almost never whole when a reader opens it. flush() (the end of the run, a
-    // failure) always flushes.
-    if (std::chrono::steady_clock::now() - last_flush_ >= kFlushEvery) flush();
-  }
-
-  void flush() override {
-    checked(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush", path_);
-    last_flush_ = std::chrono::steady_clock::now();
-  }
-
-  void close(RunEnd end) override {
-    set_string_attribute(file_.get(), "run_status",
-                         end == RunEnd::Finished ? "finished" : end == RunEnd::Failed ? "failed" : "interrupted");
-    flush();
-  }
-
- private:
-  void write_frame(const ExplicitSolver& run) {
-    const std::string name = frame_name(frame_count_);
-    h5::Handle g = h5::group(checked(H5Gcreate2(frames_.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                                     "/frames/" + name));
-    double_attribute(g.get(), "time", run.time());
-
+  FrameData frame(const ExplicitSolver& run) {
     const ParticleState& p = run.particles();
     const size_t n = p.size();
     frame_order(p, order_);
-
-    std::vector<int> ids(n);
-    std::vector<double> radius(n);
+    FrameData f;
+    f.time = run.time();
+    f.ids.resize(n);
+    f.radius.resize(n);
     for (size_t k = 0; k < n; ++k) {
-      ids[k] = p.node_id[order_[k]];
-      radius[k] = p.radius[order_[k]];
+      f.ids[k] = p.node_id[order_[k]];
+      f.radius[k] = p.radius[order_[k]];
     }
-    write_array(g.get(), "id", H5T_STD_I32LE, H5T_NATIVE_INT, 1, ids.data(), n, "");
-    write_array(g.get(), "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, radius.data(), n, units_.of(Quantity::Length));
-    write_vectors(g.get(), "position", p.x, n, units_.of(Quantity::Length));
-    write_vectors(g.get(), "velocity", p.v, n, units_.of(Quantity::Velocity));
-    write_vectors(g.get(), "angular_velocity", p.omega, n, "rad/" + units_.time);
-    write_vectors(g.get(), "force", p.force, n, units_.of(Quantity::Force));
-    frame_times_->append(run.time());
-    ++frame_count_;
+    auto vectors = [&](const std::vector<Vec3>& values, std::vector<double>& out) {
+      out.resize(3 * n);
+      for (size_t k = 0; k < n; ++k)
+        for (int d = 0; d < 3; ++d) out[3 * k + static_cast<size_t>(d)] = values[order_[k]][d];
+    };
+    vectors(p.x, f.position);
+    vectors(p.v, f.velocity);
+    vectors(p.omega, f.angular_velocity);
+    vectors(p.force, f.force);
+    return f;
   }
 
-  void write_vectors(hid_t loc, const char* name, const std::vector<Vec3>& values, size_t n, const std::string& units) {
-    buffer_.resize(3 * n);
-    for (size_t k = 0; k < n; ++k)
-      for (int d = 0; d < 3; ++d) buffer_[3 * k + static_cast<size_t>(d)] = values[order_[k]][d];
-    write_array(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, buffer_.data(), n, units);
+  void write_frame(hid_t frames, const FrameData& f) {
+    const std::string name = frame_name(frame_count_);
+    h5::Handle g = h5::group(
+        checked(H5Gcreate2(frames, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames/" + name));
+    double_attribute(g.get(), "time", f.time);
+    const size_t n = f.ids.size();
+    write_array(g.get(), "id", H5T_STD_I32LE, H5T_NATIVE_INT, 1, f.ids.data(), n, "");
+    write_array(g.get(), "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, f.radius.data(), n, units_.of(Quantity::Length));
+    write_array(g.get(), "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.position.data(), n,
+                units_.of(Quantity::Length));
+    write_array(g.get(), "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.velocity.data(), n,
+                units_.of(Quantity::Velocity));
+    write_array(g.get(), "angular_velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.angular_velocity.data(), n,
+                "rad/" + units_.time);
+    write_array(g.get(), "force", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.force.data(), n, units_.of(Quantity::Force));
+    ++frame_count_;
   }
 
   /// An n (x components) dataset, written whole; `units` empty: no attribute.
@@ -306,17 +391,17 @@ class Hdf5Writer : public OutputWriter {
   }
 
   const Model& model_;
-  std::string path_;
+  std::string path_, temporary_;
   UnitLabels units_;
   std::vector<HistoryColumn> columns_;
-  h5::Handle file_;
-  std::optional<Table> history_, energy_;
-  h5::Handle frames_;
-  std::optional<Series> frame_times_;
   long long frame_count_ = 0;
-  std::chrono::steady_clock::time_point last_flush_;
-  std::vector<double> row_, buffer_;
+  std::chrono::steady_clock::time_point last_update_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::duration next_gap_ = kFlushEvery;
+  std::vector<double> row_;
   std::vector<size_t> order_;
+  // The outputs since the last flush, written together at the next.
+  std::vector<std::vector<double>> pending_history_, pending_energy_;
+  std::vector<FrameData> pending_frames_;
 };
 
 }  // namespace

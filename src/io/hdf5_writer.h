@@ -10,16 +10,14 @@ namespace pdamp {
 
 class Model;
 
-/// Creates (truncating) `OUT_DIR/results.h5` with the root attributes (title, units, pdamp_version,
-/// deck text) and then, at every output, appends one row to `/history` and `/energy` (the columns of
-/// history.csv and energy.csv, one dataset each) and adds the frame `/frames/NNNNNN`; the file is
-/// flushed after an output when the last flush is a second (wall time) old or more, and by flush(),
-/// so readers see a whole file at most a second behind; it is closed when the writer goes (also when
-/// a run fails). The root attribute `run_status` is "running" while the run goes and "finished",
-/// "failed" or "interrupted" once it has ended: a file that says "running" after its run is gone
-/// was cut off (a killed run) and may be incomplete. `resume_count` >= 0 (a restart): the stopped
-/// run's file is reopened and cut back to its first `resume_count` outputs, then appended to.
-/// Throws RunError when the file cannot be created or written.
+/// Creates `OUT_DIR/results.h5` with the root attributes (title, units, pdamp_version, deck text)
+/// and then, for every output, one row of `/history` and `/energy` (the columns of history.csv and
+/// energy.csv, one dataset each) and the frame `/frames/NNNNNN`. The outputs are held and written in
+/// updates (at most one a second, see hdf5_writer.cpp), each to a copy renamed over results.h5, so
+/// a reader always opens a whole file; flush() and close() always update. The root attribute
+/// `run_status` is "running" while the run goes and "finished", "failed" or "interrupted" once it
+/// has ended (close). `resume_count` >= 0 (a restart): the stopped run's file is cut back to its
+/// first `resume_count` outputs, then appended to. Throws RunError when the file cannot be written.
 std::unique_ptr<OutputWriter> make_hdf5_writer(const Model& model, const std::string& out_dir,
                                                const std::string& pdamp_version, long long resume_count = -1);
 

@@ -247,12 +247,16 @@ TEST_CASE("batch: SIGTERM stops the row under way with a restart file and rows n
   // About 10^8 steps a row: far longer than the second before the signal.
   const std::string table = dir.write("long.csv", "T_END\n1.0e4\n1.0e4\n1.0e4\n");
   const fs::path out = dir.path() / "out", capture = dir.path() / "capture.txt";
-  const std::string command = "timeout --preserve-status -s TERM 1.5 " + quoted(PDAMP_BINARY) + " batch " + deck +
-                              " --table " + table + " -o " + out.string() + " > " + capture.string() + " 2>&1";
-  const int raw = std::system(command.c_str());
+  // The signal goes once the first row's run has started (its log is there), however loaded the
+  // machine: the batch's handlers are installed by then.
+  const std::string status = (dir.path() / "status.txt").string();
+  const std::string command = quoted(PDAMP_BINARY) + " batch " + deck + " --table " + table + " -o " + out.string() +
+                              " > " + capture.string() + " 2>&1 & p=$!; for i in $(seq 6000); do [ -e '" +
+                              (out / "row_001" / "pdamp.log").string() +
+                              "' ] && break; sleep 0.01; done; sleep 0.2; kill -TERM $p; wait $p; echo $? > '" + status + "'";
+  REQUIRE(std::system(command.c_str()) == 0);
   INFO(read_file(capture));
-  CHECK(WIFEXITED(raw));
-  CHECK(WEXITSTATUS(raw) == 143);
+  CHECK(read_file(status) == "143\n");
   const Summary s = read_summary(out);
   REQUIRE(s.rows.size() == 4);
   CHECK(s.at(1, "status") == "interrupted");

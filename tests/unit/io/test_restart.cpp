@@ -95,34 +95,6 @@ TEST_CASE("restart: a restart file from another deck is refused", "[restart][io]
   CHECK(bad.status == 2);
 }
 
-TEST_CASE("restart: SIGTERM finishes the step, writes a restart file and exits 143", "[restart][io][signal]") {
-  TempDir dir;
-  const std::string deck = dir.write("shaken.k", shaken_deck());
-  const fs::path out = dir.path() / "out";
-  const std::string command = std::string(PDAMP_BINARY) + " run " + deck + " -o " + out.string() +
-                              " -D T_END=100 > '" + (dir.path() / "stdout.txt").string() + "' 2> '" +
-                              (dir.path() / "stderr.txt").string() + "' & p=$!; sleep 0.5; kill -TERM $p; wait $p; echo $? > '" +
-                              (dir.path() / "status.txt").string() + "'";
-  REQUIRE(std::system(command.c_str()) == 0);
-  CHECK(read_file(dir.path() / "status.txt") == "143\n");
-  const std::string err = read_file(dir.path() / "stderr.txt");
-  INFO(err);
-  CHECK_THAT(err, Catch::Contains("SIGTERM") && Catch::Contains("--restart"));
-  CHECK_THAT(read_file(out / "pdamp.log"), Catch::Contains("Stopped by SIGTERM"));
-  REQUIRE(!restart_files(out).empty());
-  for (const char* file : {"history.csv", "energy.csv"}) {
-    const std::string text = read_file(out / file);
-    REQUIRE(text.size() > 100);
-    CHECK(text.back() == '\n');
-  }
-  // The file the signal wrote is the newest; it reads back and holds the stop time.
-  fs::path newest;
-  for (const fs::path& p : restart_files(out))
-    if (newest.empty() || fs::last_write_time(p) >= fs::last_write_time(newest)) newest = p;
-  const pdamp::RestartData data = pdamp::read_restart(newest.string());
-  CHECK(data.solver.time > 0.0);
-}
-
 namespace {
 
 // The shaken deck with frames and results.h5 as well, long enough (T_END) that a signal lands mid-run.
@@ -238,4 +210,46 @@ TEST_CASE("restart: a killed run leaves only .part CSVs; continued from its last
   INFO(r.err);
   REQUIRE(r.status == 0);
   check_same_outputs(full, killed, dir.path());
+}
+
+TEST_CASE("hdf5: results.h5 is readable by h5dump while the run goes, and says it is running", "[hdf5][io][signal]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck_all_outputs("100"));
+  const fs::path out = dir.path() / "out", h5 = out / "results.h5";
+  // Once the second restart file is there the run is under way; 1.5 s more gives it a flush with
+  // rows in it (results.h5 flushes at most once a second); then read it, then stop the run.
+  const std::string dump = "h5dump -a /run_status -d /history/t '" + h5.string() + "'";
+  const std::string command = std::string(PDAMP_BINARY) + " run " + deck + " -o " + out.string() + " > /dev/null 2> '" +
+                              (dir.path() / "stderr.txt").string() + "' & p=$!; for i in $(seq 6000); do [ -e '" +
+                              (out / "restart_000002.h5").string() + "' ] && break; sleep 0.01; done; sleep 1.5; " +
+                              dump + " > '" + (dir.path() / "during.txt").string() + "' 2>&1; echo $? > '" +
+                              (dir.path() / "dump_status.txt").string() + "'; kill -TERM $p; wait $p";
+  REQUIRE(std::system(command.c_str()) >= 0);
+  INFO(read_file(dir.path() / "during.txt"));
+  CHECK(read_file(dir.path() / "dump_status.txt") == "0\n");
+  const std::string during = read_file(dir.path() / "during.txt");
+  CHECK_THAT(during, Catch::Contains("\"running\"") && Catch::Contains("DATASET \"/history/t\""));
+  CHECK_THAT(h5dump("-a /run_status", h5, dir.path()), Catch::Contains("\"interrupted\""));
+}
+
+TEST_CASE("restart: SIGTERM finishes the step, writes a restart file and exits 143", "[restart][io][signal]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck());
+  const fs::path out = dir.path() / "out";
+  // Signalled once the run is under way (its second restart file is there), however loaded the machine.
+  REQUIRE(run_and_signal("run " + deck + " -o " + out.string() + " -D T_END=100", "TERM", out / "restart_000001.h5",
+                         dir.path()) == 143);
+  const std::string err = read_file(dir.path() / "stderr.txt");
+  INFO(err);
+  CHECK_THAT(err, Catch::Contains("SIGTERM") && Catch::Contains("--restart"));
+  CHECK_THAT(read_file(out / "pdamp.log"), Catch::Contains("Stopped by SIGTERM"));
+  REQUIRE(!restart_files(out).empty());
+  for (const char* file : {"history.csv", "energy.csv"}) {
+    const std::string text = read_file(out / file);
+    REQUIRE(text.size() > 100);
+    CHECK(text.back() == '\n');
+  }
+  // The file the signal wrote is the newest; it reads back and holds the stop time.
+  const pdamp::RestartData data = pdamp::read_restart(newest_restart(out).string());
+  CHECK(data.solver.time > 0.0);
 }
