@@ -3,7 +3,7 @@
 # four configurations of the paper's Figure 6 - (a) bare beam, (b) one 0.25 in sphere, (c) 64
 # spheres of 0.0625 in, (d) the particles' mass lumped on - each swept up and down in frequency,
 # (b) and (c) also with friction (MU 0.3) and without. Outputs in build/studies/figure6/, figures
-# copied to docs/figures/. JOBS (default 2) runs at once.
+# copied to docs/figures/. JOBS (default 2) runs at once; SKIP_RUNS=1 analyses the runs already there.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
@@ -14,7 +14,7 @@ tables=input_decks/studies/figure6
 declare -A table=([a]=bare [b]=one_sphere [c]=particles [d]=bare)
 declare -A deck=([a]=figure6a_bare_beam [b]=figure6b_one_sphere [c]=figure6c_64_spheres [d]=figure6d_added_mass)
 for k in a d b c; do
-  build/pdamp batch "input_decks/paper/${deck[$k]}.k" --table "$tables/${table[$k]}.csv" -o "$out/$k" -j "${JOBS:-2}"
+  [ "${SKIP_RUNS:-0}" = 1 ] || build/pdamp batch "input_decks/paper/${deck[$k]}.k" --table "$tables/${table[$k]}.csv" -o "$out/$k" -j "${JOBS:-2}"
 done
 : > "$out/peaks.txt"
 frf() {  # frf CONFIG UP DOWN: up and down overlaid, peaks noted
@@ -33,7 +33,7 @@ for k in b c; do
 done
 build/pdamp plot "$out"/a/up/frf.csv "$out"/d/up/frf.csv "$out"/b/up_fric0/frf.csv "$out"/c/up_fric0/frf.csv \
   --x freq --y amplitude --log-y --points --label "(a) bare beam" --label "(d) particle mass added" \
-  --label "(b) one 0.25 in sphere" --label "(c) 64 spheres of 0.0625 in" \
+  --label "(b) one 0.25 in sphere" --label "(c) 64 spheres of 0.0625 in" --legend top-left \
   --title "Figure 6: tip response, sweeps up, no friction" --x-label "frequency (Hz)" \
   --y-label "tip amplitude (in) for 1.0e-3 lbf" -o "$figures/figure6_configurations.png"
 cat "$out/peaks.txt"
