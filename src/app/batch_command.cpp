@@ -18,6 +18,7 @@
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "io/whole_file.h"
 
 namespace pdamp {
 namespace fs = std::filesystem;
@@ -210,14 +211,7 @@ int batch_command(const CommandLine& cl) {
       }
       status = signal ? 128 + signal : not_ok ? 1 : 0;
       const std::string summary_path = out_dir + "/summary.csv";
-      {
-        // Temporary name, then rename: a summary.csv that exists is whole.
-        std::ofstream out(summary_path + ".tmp", std::ios::binary);
-        out << summary_csv(table, nodes, all);
-        out.close();
-        if (!out) throw RunError("cannot write " + summary_path + ".tmp");
-        fs::rename(summary_path + ".tmp", summary_path);
-      }
+      write_whole_file(summary_path, summary_csv(table, nodes, all));
       write_batch_log(out_dir + "/batch.log", deck, table, out_dir, ranks.size(), ranks.mpi(), jobs, all,
                       validate_seconds, seconds_since(run_start), status);
       std::cout << "pdamp: batch " << (signal ? std::string("stopped by ") + signal_name(signal) : "done") << ", " << ok << " of " << all.size() << " rows ok; summary in " << summary_path

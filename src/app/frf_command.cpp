@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/text.h"
+#include "io/whole_file.h"
 #include "post/csv_table.h"
 #include "post/frf.h"
 #include "post/history_signal.h"
@@ -73,7 +75,7 @@ SweepFrf analyse(const std::string& dir, int node, int dof) {
 
 void write_frf_csv(const SweepFrf& r) {
   const std::string path = (fs::path(r.dir) / "frf.csv").string();
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "freq,amplitude,phase,force_amplitude,receptance,settled_from,settled,settled_periods,dwell_periods,"
          "fit_residual,offset,scatter\n";
   for (const post::FrfPoint& p : r.frf.points)
@@ -81,8 +83,7 @@ void write_frf_csv(const SweepFrf& r) {
         << format_real(p.force_amplitude) << "," << format_real(p.receptance) << "," << format_real(p.settled_from)
         << "," << (p.settled ? 1 : 0) << "," << p.settled_periods << "," << p.dwell_periods << ","
         << format_real(p.fit_residual) << "," << format_real(p.offset) << "," << format_real(p.scatter) << "\n";
-  out.flush();
-  if (!out) throw RunError("cannot write " + path);
+  write_whole_file(path, out.str());
 }
 
 std::string direction(const post::StepSweep& s) {

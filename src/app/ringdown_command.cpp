@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/text.h"
+#include "io/whole_file.h"
 #include "post/csv_table.h"
 #include "post/history_signal.h"
 #include "post/ringdown.h"
@@ -34,7 +36,7 @@ double real_option(const CommandLine& cl, const std::string& name, bool positive
 }
 
 void write_ringdown_csv(const std::string& path, const post::RingdownResult& r) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "t,signal,envelope,envelope_db,fit_db,in_fit,phase\n";
   for (std::size_t i = 0; i < r.t.size(); ++i) {
     const bool in_fit = i >= r.fit_first && i < r.fit_last;
@@ -42,19 +44,17 @@ void write_ringdown_csv(const std::string& path, const post::RingdownResult& r) 
         << format_real(r.envelope_db[i]) << "," << format_real(r.fit.intercept + r.fit.slope * r.t[i]) << ","
         << (in_fit ? 1 : 0) << "," << format_real(r.phase[i]) << "\n";
   }
-  out.flush();
-  if (!out) throw RunError("cannot write " + path);
+  write_whole_file(path, out.str());
 }
 
 void write_damping_csv(const std::string& path, const post::RingdownResult& r) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "amplitude,zeta,amplitude_db,frequency,t_start,t_end,r_squared\n";
   for (const post::LocalDamping& w : r.local)
     out << format_real(w.amplitude) << "," << format_real(w.zeta) << "," << format_real(w.amplitude_db) << ","
         << format_real(w.frequency) << "," << format_real(w.t_start) << "," << format_real(w.t_end) << ","
         << format_real(w.r_squared) << "\n";
-  out.flush();
-  if (!out) throw RunError("cannot write " + path);
+  write_whole_file(path, out.str());
 }
 
 }  // namespace

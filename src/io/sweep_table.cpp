@@ -1,11 +1,9 @@
 #include "io/sweep_table.h"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 
-#include "core/error.h"
 #include "io/csv_writers.h"
+#include "io/whole_file.h"
 #include "model/model.h"
 #include "solver/node_loads.h"
 
@@ -15,22 +13,15 @@ bool write_sweep_table(const Model& model, const std::string& path) {
   bool any = false;
   for (const SweepLoad& s : model.sweep_loads) any = any || s.mode == SweepMode::Stepped;
   if (!any) return false;
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << "step,frequency,t_start,t_end,force_amplitude,node,dof\n";
-    for (const SweepLoad& s : model.sweep_loads) {
-      if (s.mode != SweepMode::Stepped) continue;
-      for (int k = 0; k < s.steps; ++k)
-        out << k << "," << csv_number(stepped_sweep_frequency(s, k)) << "," << csv_number(k * s.dwell) << ","
-            << csv_number((k + 1) * s.dwell) << "," << csv_number(s.amplitude) << "," << s.node << "," << s.dof << "\n";
-    }
-    out.flush();
-    if (!out) throw RunError("cannot write " + temporary);
+  std::ostringstream out;
+  out << "step,frequency,t_start,t_end,force_amplitude,node,dof\n";
+  for (const SweepLoad& s : model.sweep_loads) {
+    if (s.mode != SweepMode::Stepped) continue;
+    for (int k = 0; k < s.steps; ++k)
+      out << k << "," << csv_number(stepped_sweep_frequency(s, k)) << "," << csv_number(k * s.dwell) << ","
+          << csv_number((k + 1) * s.dwell) << "," << csv_number(s.amplitude) << "," << s.node << "," << s.dof << "\n";
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw RunError("cannot rename " + temporary + " to " + path + ": " + ec.message());
+  write_whole_file(path, out.str());
   return true;
 }
 

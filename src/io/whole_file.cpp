@@ -1,0 +1,23 @@
+#include "io/whole_file.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+
+namespace pdamp {
+
+void write_whole_file(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw RunError("cannot write " + temporary + " (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw RunError("cannot rename " + temporary + " to " + path + ": " + ec.message());
+}
+
+}  // namespace pdamp
