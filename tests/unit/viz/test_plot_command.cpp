@@ -104,3 +104,77 @@ TEST_CASE("plot command: a missing column, no -o, a bad legend or a value <= 0 o
   CHECK(!fs::exists(dir / "x.png"));
   fs::remove_all(dir);
 }
+
+namespace {
+
+// history.csv of node 9 driven by the sweep of sweep.csv (20 Hz then 30 Hz, 1 s each; amplitude
+// `a20` then `a30`) and, along y, a free decay at zeta 0.01, 25 Hz; 1 ms samples.
+void write_run(const fs::path& dir, double a20, double a30) {
+  fs::create_directories(dir);
+  std::ofstream h(dir / "history.csv"), s(dir / "sweep.csv");
+  s << "step,frequency,t_start,t_end,force_amplitude,node,dof\n0,20,0,1,0.5,9,3\n1,30,1,2,0.5,9,3\n";
+  h << "t,9.ux,9.uy,9.uz,9.vx,9.vy,9.vz,9.ax,9.ay,9.az\n";
+  h.precision(17);
+  const double wn = 2 * M_PI * 25.0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = i * 1e-3;
+    const double uy = 1e-3 * std::exp(-0.01 * wn * t) * std::cos(wn * t);
+    const double uz = t < 1.0 ? a20 * std::sin(2 * M_PI * 20 * t - 0.5)
+                              : a30 * std::sin(2 * M_PI * 20 + 2 * M_PI * 30 * (t - 1.0) - 2.0);
+    h << t << ",0," << uy << "," << uz << ",0,0,0,0,0,0\n";
+  }
+}
+
+// The PNG's size and how many of its pixels are not white.
+struct Png {
+  int width = 0, height = 0;
+  long coloured = 0;
+};
+
+Png look(const fs::path& png) {
+  Png p;
+  if (!fs::exists(png)) return p;
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  p.width = dims[0];
+  p.height = dims[1];
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x) {
+      const auto* c = static_cast<unsigned char*>(reader->GetOutput()->GetScalarPointer(x, y, 0));
+      p.coloured += (c[0] < 200 || c[1] < 200 || c[2] < 200);
+    }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("plot command: pdamp frf (up, down and measured) and pdamp ringdown write their figures with no display",
+          "[plot][viz]") {
+  const fs::path dir = fs::temp_directory_path() / ("pdamp_post_figures_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_run(dir / "up", 1e-3, 2e-3);
+  write_run(dir / "down", 1.1e-3, 1.9e-3);
+  std::ofstream(dir / "measured.csv") << "freq,amplitude\n20,0.9e-3\n25,3e-3\n30,2.1e-3\n";
+  const auto run = [&](const std::string& args) {
+    const std::string command = "env -u DISPLAY '" + std::string(PDAMP_BINARY) + "' " + args + " > '" +
+                                (dir / "out.txt").string() + "' 2>&1 < /dev/null";
+    const int raw = std::system(command.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  };
+  REQUIRE(run("frf '" + (dir / "up").string() + "' '" + (dir / "down").string() + "' --measured '" +
+              (dir / "measured.csv").string() + "'") == 0);
+  REQUIRE(run("ringdown '" + (dir / "up").string() + "' --node 9 --dof 2") == 0);
+  for (const char* png : {"frf.png", "ringdown.png", "damping_vs_amplitude.png"}) {
+    INFO(png);
+    const Png p = look(dir / "up" / png);
+    CHECK(p.width == 1200);
+    CHECK(p.height == 800);
+    // Axes, labels, a curve: more than a blank page, far less than a filled one.
+    CHECK(p.coloured > 5000);
+    CHECK(p.coloured < 1200 * 800 / 2);
+  }
+  fs::remove_all(dir);
+}
