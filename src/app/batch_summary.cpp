@@ -181,7 +181,9 @@ void analyse_row_history(const BatchRowFacts& facts, const std::vector<int>& nod
     return;
   }
   try {
-    const post::RingdownResult r = post::analyse_ringdown(history.column("t"), history.column(column));
+    post::RingdownOptions options;
+    if (facts.free_after > 0.0) options.start_time = facts.free_after;  // from the release
+    const post::RingdownResult r = post::analyse_ringdown(history.column("t"), history.column(column), options);
     if (!std::isfinite(r.zeta) || !std::isfinite(r.frequency)) {
       result.ringdown = column + ": the analysis gave no finite damping";
       return;

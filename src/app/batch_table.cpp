@@ -63,8 +63,13 @@ BatchRowFacts facts_of(const Model& model) {
     facts.forcing = "*LOAD_NODE_SWEEP";
   else if (!model.curve_loads.empty())
     facts.forcing = "*LOAD_NODE_POINT";
-  else if (!model.prescribed_motions.empty())
-    facts.forcing = "*BOUNDARY_PRESCRIBED_MOTION_NODE";
+  for (const PrescribedMotion& m : model.prescribed_motions) {
+    if (m.death <= 0.0) {  // held to the end: driven, not decaying
+      if (facts.forcing.empty()) facts.forcing = "*BOUNDARY_PRESCRIBED_MOTION_NODE";
+    } else {
+      facts.free_after = std::max(facts.free_after, m.death);
+    }
+  }
   return facts;
 }
 

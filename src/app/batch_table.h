@@ -31,6 +31,9 @@ struct BatchRowFacts {
   std::vector<int> history_nodes;  ///< *DATABASE_HISTORY_NODE, in deck order
   bool history_written = false;    ///< history.csv is written (history nodes and *DATABASE_NODOUT)
   std::string forcing;             ///< the first forcing keyword (*LOAD_NODE_SINE ...), "" for a free decay
+  /// A free decay that starts when the last prescribed motion ends (its DEATH time: a structure
+  /// held while the particles settle, then released); 0 when nothing holds it.
+  double free_after = 0.0;
 };
 
 /// Reads PARAMS.csv: the first non-blank line is the header, each further non-blank line a row

@@ -298,3 +298,26 @@ TEST_CASE("batch: under mpirun -np 2 the ranks share the rows and the summary is
   CHECK_THAT(said, Catch::Contains("[rank 1] row 2 (double_g): ok") && Catch::Contains("[rank 0] row 1 (earth): ok"));
   for (const char* name : {"earth", "double_g", "unstable", "moon"}) CHECK(fs::exists(mpi_out / name / "history.csv"));
 }
+
+TEST_CASE("batch: a structure held by a prescribed motion until DEATH is a free decay from its release",
+          "[app][batch]") {
+  TempDir dir;
+  // The decay deck held at its initial displacement for 0.3 s, then released (a Table 1 settling
+  // hold), and the same held to the end (driven: no zeta).
+  std::string held = decay_deck();
+  held.replace(held.find("*CONTROL_TERMINATION"), 0,
+               "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 9, 0.001, 0, &DEATH, 0.0\n*DEFINE_CURVE\n9\n0.0, 1.0\n1.0e6, 1.0\n");
+  held.replace(held.find("R T_END, 1.0"), 12, "R T_END, 1.3, R DEATH, 0.3");
+  const std::string deck = dir.write("held.k", held);
+  const std::string table = dir.write("death.csv", "name,DEATH\nreleased,0.3\nheld,0\n");
+  const auto r = run_pdamp("batch " + deck + " --table " + table, dir.path());
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  const Summary s = read_summary(dir.path() / "held_batch");
+  REQUIRE(s.rows.size() == 3);
+  INFO(s.at(1, "ringdown"));
+  REQUIRE(s.at(1, "zeta") != "");
+  CHECK(std::stod(s.at(1, "zeta")) == Approx(0.02).epsilon(0.01));  // the deck's ZETA, from the release on
+  CHECK(s.at(2, "zeta") == "");
+  CHECK_THAT(s.at(2, "ringdown"), Catch::Contains("*BOUNDARY_PRESCRIBED_MOTION_NODE"));
+}
