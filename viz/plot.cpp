@@ -4,8 +4,8 @@
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
-#include <vtkContextScene.h>
 #include <vtkContextActor.h>
+#include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -21,9 +21,9 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <unordered_set>
@@ -41,8 +41,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Okabe-Ito, colour-blind safe, yellow left out (it vanishes on white).
-constexpr unsigned char kPalette[][3] = {{0, 114, 178},   {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
-                                         {230, 159, 0},   {86, 180, 233}, {0, 0, 0}};
+constexpr unsigned char kPalette[][3] = {{0, 114, 178}, {213, 94, 0},   {0, 158, 115}, {204, 121, 167},
+                                         {230, 159, 0}, {86, 180, 233}, {0, 0, 0}};
 constexpr size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 
 std::string name_of(const PlotSeries& s, size_t k) {
@@ -83,8 +83,7 @@ void check_range(const std::optional<std::array<double, 2>>& r, bool log, const 
   const double lo = (*r)[0], hi = (*r)[1];
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
     throw InputError(std::string("plot: the ") + axis + " range must be two finite values, low < high");
-  if (log && !(lo > 0.0))
-    throw InputError(std::string("plot: the ") + axis + " range of a log axis must be > 0");
+  if (log && !(lo > 0.0)) throw InputError(std::string("plot: the ") + axis + " range of a log axis must be > 0");
 }
 
 /// An axis range in plotted units (log10 of the value on a log axis).
@@ -95,8 +94,8 @@ struct Span {
 double to_axis(double v, bool log) { return log ? std::log10(v) : v; }
 
 /// The range shown: the explicit one, else the data's with 3% margins (in plotted units).
-Span axis_span(const std::optional<std::array<double, 2>>& explicit_range, const std::vector<Points>& data,
-               bool log, bool want_x) {
+Span axis_span(const std::optional<std::array<double, 2>>& explicit_range, const std::vector<Points>& data, bool log,
+               bool want_x) {
   if (explicit_range) return {to_axis((*explicit_range)[0], log), to_axis((*explicit_range)[1], log)};
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Points& p : data)
@@ -178,7 +177,8 @@ struct Ticks {
   std::vector<double> at;
   std::vector<std::string> text;
   size_t labelled() const {
-    return static_cast<size_t>(std::count_if(text.begin(), text.end(), [](const std::string& t) { return !t.empty(); }));
+    return static_cast<size_t>(
+        std::count_if(text.begin(), text.end(), [](const std::string& t) { return !t.empty(); }));
   }
 };
 
@@ -203,8 +203,10 @@ std::string format_tick(double v, double step, bool plain) {
   label.erase(z, e - z);
   e = z;
   size_t d = e + 1;
-  if (label[d] == '+') label.erase(d, 1);
-  else if (label[d] == '-') ++d;
+  if (label[d] == '+')
+    label.erase(d, 1);
+  else if (label[d] == '-')
+    ++d;
   while (d + 1 < label.size() && label[d] == '0') label.erase(d, 1);
   return label;
 }
@@ -241,7 +243,10 @@ Ticks linear_ticks(Span span, double pixels, double min_gap) {
 Ticks log_ticks(Span span, double pixels, double min_gap) {
   const double per_decade = pixels / (span.hi - span.lo);
   const double eps = 1e-9;
-  auto inside = [&](double v) { const double l = std::log10(v); return l >= span.lo - eps && l <= span.hi + eps; };
+  auto inside = [&](double v) {
+    const double l = std::log10(v);
+    return l >= span.lo - eps && l <= span.hi + eps;
+  };
   auto fits = [&](const std::vector<double>& v) {
     for (size_t i = 1; i < v.size(); ++i)
       if ((std::log10(v[i]) - std::log10(v[i - 1])) * per_decade < min_gap) return false;
@@ -312,8 +317,10 @@ void set_up_axis(vtkAxis* axis, const std::string& title, bool log, Span span, d
   axis->SetLogScale(log);
   axis->SetBehavior(vtkAxis::FIXED);
   // Set in data units: vtkAxis takes log10 itself where the log scale is active.
-  if (log) axis->SetUnscaledRange(std::pow(10.0, span.lo), std::pow(10.0, span.hi));
-  else axis->SetUnscaledRange(span.lo, span.hi);
+  if (log)
+    axis->SetUnscaledRange(std::pow(10.0, span.lo), std::pow(10.0, span.hi));
+  else
+    axis->SetUnscaledRange(span.lo, span.hi);
   axis->SetNotation(vtkAxis::STANDARD_NOTATION);
   const Ticks ticks = log ? log_ticks(span, pixels, min_gap * scale) : linear_ticks(span, pixels, min_gap * scale);
   vtkNew<vtkDoubleArray> positions;
@@ -363,7 +370,8 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
   if (spec.width < 16 || spec.width > 16384 || spec.height < 16 || spec.height > 16384)
     throw InputError("plot: the size must be 16 to 16384 pixels each way, not " + std::to_string(spec.width) + "x" +
                      std::to_string(spec.height));
-  if (spec.series.empty()) throw InputError("plot: no series to draw" + (spec.title.empty() ? "" : " in '" + spec.title + "'"));
+  if (spec.series.empty())
+    throw InputError("plot: no series to draw" + (spec.title.empty() ? "" : " in '" + spec.title + "'"));
   check_range(spec.x_range, spec.log_x, "x");
   check_range(spec.y_range, spec.log_y, "y");
   PlotReport report;
@@ -372,7 +380,8 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
     const PlotSeries& s = spec.series[k];
     if (s.colour)
       for (double c : *s.colour)
-        if (!(c >= 0.0 && c <= 1.0)) throw InputError("plot: " + name_of(s, k) + ": colour components must be in [0, 1]");
+        if (!(c >= 0.0 && c <= 1.0))
+          throw InputError("plot: " + name_of(s, k) + ": colour components must be in [0, 1]");
     report.points_given += s.x.size();
     data.push_back(finite_points(s, k, spec));
   }
@@ -413,8 +422,8 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
   actor->GetScene()->AddItem(chart);
   // A margin above the title (vtkChartXY sets it against the top edge).
   chart->SetAutoSize(false);
-  chart->SetSize(vtkRectf(0.0f, 0.0f, static_cast<float>(spec.width),
-                          static_cast<float>(spec.height - std::lround(10 * scale))));
+  chart->SetSize(
+      vtkRectf(0.0f, 0.0f, static_cast<float>(spec.width), static_cast<float>(spec.height - std::lround(10 * scale))));
   chart->SetTitle(spec.title);
   style_text(chart->GetTitleProperties(), static_cast<int>(std::lround(26 * scale)), true);
   // Tick labels: ~110 px apart along x (up to 8 characters), ~60 px along y; the plot area is

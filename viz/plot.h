@@ -9,8 +9,9 @@
 //  - Many points: a Line or LineAndPoints series whose x only rises (or only falls) with more than
 //    kDecimateAbove points is reduced, per half pixel of the image's width, to its first, lowest,
 //    highest and last points (so at most 8 * width points), and the drawn curve, its envelope
-//    included, looks the same (test_plot.cpp compares the two images). A Points series with more than kDecimateAbove points keeps one point per cell
-//    of 1/2 x 1/2 pixel. Lines whose x goes back and forth are drawn in full (slower, not wrong).
+//    included, looks the same (test_plot.cpp compares the two images). A Points series with more than kDecimateAbove
+//    points keeps one point per cell of 1/2 x 1/2 pixel. Lines whose x goes back and forth are drawn in full (slower,
+//    not wrong).
 //  - A plot needs a whole X display (Xvfb when there is none): writing several plots in a row is
 //    quicker with one pdamp::viz::HeadlessDisplay held around them (write_plot_png then uses it).
 #include <array>
@@ -22,22 +23,22 @@
 namespace pdamp::viz {
 
 struct PlotSeries {
-  std::string label;            ///< legend entry
-  std::vector<double> x, y;     ///< same length
+  std::string label;         ///< legend entry
+  std::vector<double> x, y;  ///< same length
   enum class Style { Line, Points, LineAndPoints } style = Style::Line;
   /// Red, green, blue in [0, 1]; unset: the next colour of a colour-blind-safe palette.
   std::optional<std::array<double, 3>> colour;
-  bool dashed = false;          ///< dashed line (e.g. a fit), for Line and LineAndPoints
+  bool dashed = false;  ///< dashed line (e.g. a fit), for Line and LineAndPoints
 };
 
 struct PlotSpec {
   std::string title;
-  std::string x_label;          ///< with its unit, e.g. "frequency (Hz)"
+  std::string x_label;  ///< with its unit, e.g. "frequency (Hz)"
   std::string y_label;
   bool log_x = false;
   bool log_y = false;
   std::vector<PlotSeries> series;
-  int width = 1200;             ///< pixels, 16 to 16384
+  int width = 1200;  ///< pixels, 16 to 16384
   int height = 800;
   /// Axis ranges {low, high} in data units (low < high, both > 0 on a log axis); unset: the data's
   /// range with a small margin.
@@ -50,10 +51,10 @@ struct PlotSpec {
 constexpr std::size_t kDecimateAbove = 20000;
 
 struct PlotReport {
-  double seconds = 0.0;         ///< the whole call, an X server start included
-  double draw_seconds = 0.0;    ///< building the chart, rendering and writing the PNG
-  std::size_t points_given = 0; ///< over all series
-  std::size_t points_drawn = 0; ///< after dropping non-finite points and decimating
+  double seconds = 0.0;          ///< the whole call, an X server start included
+  double draw_seconds = 0.0;     ///< building the chart, rendering and writing the PNG
+  std::size_t points_given = 0;  ///< over all series
+  std::size_t points_drawn = 0;  ///< after dropping non-finite points and decimating
   bool started_xvfb = false;
 };
 

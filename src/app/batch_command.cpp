@@ -99,8 +99,7 @@ void write_batch_log(const std::string& path, const std::string& deck, const Bat
   for (std::size_t k = 0; k < results.size(); ++k) {
     const BatchRowResult& r = results[k];
     log << row_label(table, k) << ": " << status_text(r.status);
-    if (r.status != RowStatus::NotRun)
-      log << ", " << format_significant(r.wall_seconds, 4) << " s, rank " << r.rank;
+    if (r.status != RowStatus::NotRun) log << ", " << format_significant(r.wall_seconds, 4) << " s, rank " << r.rank;
     if (!r.message.empty()) log << ": " << r.message;
     log << "\n";
   }
@@ -143,7 +142,8 @@ int batch_command(const CommandLine& cl) {
   fs::create_directories(out_dir, ec);
   const bool made = fs::is_directory(out_dir);
   if (!ranks.all(made)) {
-    if (!made) throw RunError("cannot create the output folder " + out_dir + (ec ? ": " + ec.message() : std::string()));
+    if (!made)
+      throw RunError("cannot create the output folder " + out_dir + (ec ? ": " + ec.message() : std::string()));
     return 1;
   }
 
@@ -176,7 +176,8 @@ int batch_command(const CommandLine& cl) {
       std::cout << line.str() << std::endl;
     }
   };
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(mine.size(), static_cast<std::size_t>(jobs)));
+  const std::size_t workers =
+      std::max<std::size_t>(1, std::min<std::size_t>(mine.size(), static_cast<std::size_t>(jobs)));
   std::vector<std::thread> pool;
   for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
   work();
@@ -214,8 +215,8 @@ int batch_command(const CommandLine& cl) {
       write_whole_file(summary_path, summary_csv(table, nodes, all));
       write_batch_log(out_dir + "/batch.log", deck, table, out_dir, ranks.size(), ranks.mpi(), jobs, all,
                       validate_seconds, seconds_since(run_start), status);
-      std::cout << "pdamp: batch " << (signal ? std::string("stopped by ") + signal_name(signal) : "done") << ", " << ok << " of " << all.size() << " rows ok; summary in " << summary_path
-                << std::endl;
+      std::cout << "pdamp: batch " << (signal ? std::string("stopped by ") + signal_name(signal) : "done") << ", " << ok
+                << " of " << all.size() << " rows ok; summary in " << summary_path << std::endl;
       if (signal)
         std::cerr << "pdamp: stopped by " << signal_name(signal)
                   << ": rows under way wrote restart files, rows not started were not run (see summary.csv)\n";

@@ -79,8 +79,9 @@ bool BatchRanks::all(bool ok) const {
 
 BatchRanks::BatchRanks() {
   if (announced_size() > 1)
-    throw InputError("batch: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun "
-                     "every process would run every row; run it without mpirun (and -j N for threads)");
+    throw InputError(
+        "batch: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun "
+        "every process would run every row; run it without mpirun (and -j N for threads)");
 }
 
 BatchRanks::~BatchRanks() = default;

@@ -20,9 +20,9 @@ const char* const kDofs[3] = {"ux", "uy", "uz"};
 // e_dissipated: every mechanism (dashpots, particle-particle, particle-wall) over the run;
 // e_dissipated_second_half: the same from t_end/2 to t_end (energy.csv), i.e. past a start-up
 // (particles settling onto a wall under a suddenly applied load) that can dwarf the damping.
-const char* const kEnergyColumns[9] = {"w_external",    "e_dashpot",     "e_pp_normal", "e_pp_friction",
-                                       "e_pw_normal",   "e_pw_friction", "e_balance",   "e_dissipated",
-                                       "e_dissipated_second_half"};
+const char* const kEnergyColumns[9] = {"w_external",    "e_dashpot",    "e_pp_normal",
+                                       "e_pp_friction", "e_pw_normal",  "e_pw_friction",
+                                       "e_balance",     "e_dissipated", "e_dissipated_second_half"};
 
 // RFC 4180: a cell with a comma, a quote or a line break is quoted, its quotes doubled.
 std::string cell(const std::string& text) {
@@ -87,9 +87,10 @@ const char* status_text(RowStatus status) {
 }
 
 void BatchRowResult::set_energies(const EnergyLedger& e) {
-  energies = {e.w_external,  e.e_dashpot,     e.e_pp_normal, e.e_pp_friction,
-              e.e_pw_normal, e.e_pw_friction, e.balance(),
-              e.e_dashpot + e.e_pp_normal + e.e_pp_friction + e.e_pw_normal + e.e_pw_friction};
+  energies = {e.w_external,  e.e_dashpot,
+              e.e_pp_normal, e.e_pp_friction,
+              e.e_pw_normal, e.e_pw_friction,
+              e.balance(),   e.e_dashpot + e.e_pp_normal + e.e_pp_friction + e.e_pw_normal + e.e_pw_friction};
 }
 
 void add_second_half_dissipation(const std::string& row_dir, BatchRowResult& result) {
@@ -156,7 +157,8 @@ void analyse_row_history(const BatchRowFacts& facts, const std::vector<int>& nod
       continue;
     for (int d = 0; d < 3; ++d) {
       double peak = 0.0;
-      for (const double u : history.column(std::to_string(nodes[k]) + "." + kDofs[d])) peak = std::max(peak, std::abs(u));
+      for (const double u : history.column(std::to_string(nodes[k]) + "." + kDofs[d]))
+        peak = std::max(peak, std::abs(u));
       result.peaks[3 * k + static_cast<std::size_t>(d)] = peak;
     }
   }
@@ -174,7 +176,8 @@ void analyse_row_history(const BatchRowFacts& facts, const std::vector<int>& nod
   const std::size_t k = static_cast<std::size_t>(std::find(nodes.begin(), nodes.end(), node) - nodes.begin());
   int dof = 0;
   for (int d = 1; d < 3; ++d)
-    if (*result.peaks[3 * k + static_cast<std::size_t>(d)] > *result.peaks[3 * k + static_cast<std::size_t>(dof)]) dof = d;
+    if (*result.peaks[3 * k + static_cast<std::size_t>(d)] > *result.peaks[3 * k + static_cast<std::size_t>(dof)])
+      dof = d;
   const std::string column = std::to_string(node) + "." + kDofs[dof];
   if (!(*result.peaks[3 * k + static_cast<std::size_t>(dof)] > 0.0)) {
     result.ringdown = "node " + std::to_string(node) + " does not move";

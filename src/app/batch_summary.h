@@ -27,7 +27,7 @@ struct BatchRowResult {
   /// 3 per summary node (largest |ux|, |uy|, |uz| over history.csv); empty optionals where unknown.
   std::vector<std::optional<double>> peaks;
   std::optional<double> zeta, frequency;  ///< the ring-down, when it applies and succeeds
-  std::string ringdown;  ///< the analysed column (e.g. `1.uz`), or why there is no zeta
+  std::string ringdown;                   ///< the analysed column (e.g. `1.uz`), or why there is no zeta
   /// w_external, e_dashpot, e_pp_normal, e_pp_friction, e_pw_normal, e_pw_friction, e_balance,
   /// e_dissipated at the end, then e_dissipated_second_half (NaN when there is no energy.csv); empty
   /// unless the row ran to its end.

@@ -1,8 +1,8 @@
 #include "app/batch_table.h"
 
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -21,8 +21,8 @@ std::vector<std::string> split_fields(const std::string& line) {
   std::size_t begin = 0;
   for (;;) {
     const std::size_t comma = line.find(',', begin);
-    fields.push_back(trim(std::string_view(line).substr(begin, comma == std::string::npos ? std::string::npos
-                                                                                           : comma - begin)));
+    fields.push_back(
+        trim(std::string_view(line).substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
     if (comma == std::string::npos) return fields;
     begin = comma + 1;
   }
@@ -40,8 +40,8 @@ std::string column_label(int column, const std::string& name) {
 bool safe_folder_name(const std::string& name) {
   if (name.empty() || name[0] == '.' || name == "summary.csv" || name == "batch.log") return false;
   for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-                    c == '-' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
     if (!ok) return false;
   }
   return true;
@@ -81,7 +81,8 @@ Model read_with(const std::string& deck, std::vector<std::pair<std::string, std:
 
 // The deck rejected row `row`'s values: find the column to blame (the first whose value alone
 // fails) and say so at the row's line.
-[[noreturn]] void blame(const BatchTable& table, const BatchRow& row, const std::string& deck, const InputError& error) {
+[[noreturn]] void blame(const BatchTable& table, const BatchRow& row, const std::string& deck,
+                        const InputError& error) {
   for (std::size_t c = 0; c < table.parameters.size(); ++c) {
     try {
       read_with(deck, {{table.parameters[c], row.values[c]}});
@@ -113,7 +114,7 @@ BatchTable read_batch_table(const std::string& path) {
   std::string line;
   int line_number = 0, header_line = 0;
   std::vector<std::string> header;
-  int name_column = -1;  // 0-based field index of `name`
+  int name_column = -1;             // 0-based field index of `name`
   std::map<std::string, int> seen;  // upper-case header name -> 1-based column
   std::map<std::string, int> folder_lines;
   while (std::getline(in, line)) {
@@ -169,8 +170,9 @@ BatchTable read_batch_table(const std::string& path) {
     if (name_column < 0) row.folder = row_folder(table.rows.size() + 1);
     const auto twin = folder_lines.find(row.folder);
     if (twin != folder_lines.end())
-      throw InputError(at(path, line_number) + column_label(name_column + 1, header[static_cast<std::size_t>(name_column)]) +
-                       ": '" + row.folder + "' also names the row on line " + std::to_string(twin->second));
+      throw InputError(at(path, line_number) +
+                       column_label(name_column + 1, header[static_cast<std::size_t>(name_column)]) + ": '" +
+                       row.folder + "' also names the row on line " + std::to_string(twin->second));
     folder_lines[row.folder] = line_number;
     table.rows.push_back(std::move(row));
   }
@@ -193,8 +195,9 @@ std::vector<BatchRowFacts> validate_batch_table(const BatchTable& table, const s
     const std::string upper = to_upper(table.parameters[c]);
     if (!types.count(upper)) {
       const std::string near = nearest_word(upper, names);
-      throw InputError(at(table.path, table.header_line) + column_label(table.parameter_columns[c], table.parameters[c]) +
-                       ": the deck " + deck + " defines no *PARAMETER " + upper +
+      throw InputError(at(table.path, table.header_line) +
+                       column_label(table.parameter_columns[c], table.parameters[c]) + ": the deck " + deck +
+                       " defines no *PARAMETER " + upper +
                        (near.empty() ? std::string() : " (did you mean " + near + "?)"));
     }
   }
@@ -202,7 +205,8 @@ std::vector<BatchRowFacts> validate_batch_table(const BatchTable& table, const s
     for (std::size_t c = 0; c < table.parameters.size(); ++c) {
       const std::string& text = row.values[c];
       const auto number = parse_real(text);
-      const std::string where = at(table.path, row.line) + column_label(table.parameter_columns[c], table.parameters[c]);
+      const std::string where =
+          at(table.path, row.line) + column_label(table.parameter_columns[c], table.parameters[c]);
       if (!number) throw InputError(where + ": '" + text + "' is not a number");
       if (types[to_upper(table.parameters[c])] == 'I' && *number != std::round(*number))
         throw InputError(where + ": '" + text + "' is not a whole number (" + to_upper(table.parameters[c]) +

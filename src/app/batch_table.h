@@ -9,8 +9,8 @@
 namespace pdamp {
 
 struct BatchRow {
-  int line = 0;        ///< line of PARAMS.csv (1-based)
-  std::string folder;  ///< the `name` cell, or row_NNN (NNN the 1-based row number)
+  int line = 0;                     ///< line of PARAMS.csv (1-based)
+  std::string folder;               ///< the `name` cell, or row_NNN (NNN the 1-based row number)
   std::vector<std::string> values;  ///< one per BatchTable::parameters, trimmed, as written
   /// The row as -D overrides, in column order.
   std::vector<std::pair<std::string, std::string>> overrides(const std::vector<std::string>& parameters) const;

@@ -44,7 +44,8 @@ SweepFrf analyse(const std::string& dir, int node, int dof) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": no such output folder");
   const std::string sweep_path = (fs::path(dir) / "sweep.csv").string();
   if (!fs::exists(sweep_path))
-    throw InputError(sweep_path + ": not found: pdamp frf needs the output of a run with a stepped *LOAD_NODE_SWEEP (MODE 1)");
+    throw InputError(sweep_path +
+                     ": not found: pdamp frf needs the output of a run with a stepped *LOAD_NODE_SWEEP (MODE 1)");
   const std::vector<post::StepSweep> sweeps = post::read_sweep_dwells(sweep_path);
   SweepFrf r;
   r.dir = dir;
@@ -59,7 +60,9 @@ SweepFrf analyse(const std::string& dir, int node, int dof) {
       }
     if (!found) {
       std::string list;
-      for (const auto& s : sweeps) list += (list.empty() ? "" : ", ") + std::string("node ") + std::to_string(s.node) + " dof " + std::to_string(s.dof);
+      for (const auto& s : sweeps)
+        list += (list.empty() ? "" : ", ") + std::string("node ") + std::to_string(s.node) + " dof " +
+                std::to_string(s.dof);
       throw InputError(sweep_path + ": " + std::to_string(sweeps.size()) + " stepped sweeps (" + list +
                        "): give --node and --dof of the one to analyse");
     }
@@ -115,7 +118,8 @@ viz::PlotSeries measured_series(const std::string& path) {
   s.y = table.column("amplitude");
   for (std::size_t i = 0; i < s.y.size(); ++i)
     if (!(s.y[i] > 0.0))
-      throw InputError(path + ":" + std::to_string(i + 2) + ": column amplitude: must be > 0 (the plot's axis is logarithmic)");
+      throw InputError(path + ":" + std::to_string(i + 2) +
+                       ": column amplitude: must be > 0 (the plot's axis is logarithmic)");
   if (s.x.empty()) throw InputError(path + ": no rows");
   return s;
 }
@@ -143,8 +147,10 @@ int frf_command(const CommandLine& cl) {
     throw InputError("frf: give one or two output folders (pdamp frf OUTDIR [OUTDIR2])");
   const int node = cl.has_option("--node") ? whole_number_option(cl, "--node") : 0;
   const int dof = cl.has_option("--dof") ? whole_number_option(cl, "--dof") : 0;
-  if (cl.has_option("--node") && node <= 0) throw InputError("--node " + cl.option("--node") + ": expected a node id > 0");
-  if (cl.has_option("--dof") && (dof < 1 || dof > 3)) throw InputError("--dof " + cl.option("--dof") + ": expected 1, 2 or 3");
+  if (cl.has_option("--node") && node <= 0)
+    throw InputError("--node " + cl.option("--node") + ": expected a node id > 0");
+  if (cl.has_option("--dof") && (dof < 1 || dof > 3))
+    throw InputError("--dof " + cl.option("--dof") + ": expected 1, 2 or 3");
   const bool plot = plot_option(cl);
   const std::string measured = cl.option("--measured");
   if (cl.has_option("--measured") && !fs::is_regular_file(measured))

@@ -25,7 +25,8 @@ std::vector<std::string> all_values(const CommandLine& cl, const std::string& na
 int plot_command(const CommandLine& cl) {
   cl.accept_only({"--x", "--y", "-o", "--label", "--title", "--x-label", "--y-label", "--log-x", "--log-y", "--points",
                   "--size", "--legend"});
-  if (cl.positional.empty()) throw InputError("plot: give at least one CSV file (pdamp plot FILE.csv --x COL --y COL -o OUT.png)");
+  if (cl.positional.empty())
+    throw InputError("plot: give at least one CSV file (pdamp plot FILE.csv --x COL --y COL -o OUT.png)");
   if (!cl.has_option("--x")) throw InputError("plot: --x COLUMN is required");
   const std::vector<std::string> ys = all_values(cl, "--y");
   if (ys.empty()) throw InputError("plot: at least one --y COLUMN is required");
@@ -46,11 +47,16 @@ int plot_command(const CommandLine& cl) {
   const bool points = cl.has_option("--points");
   if (cl.has_option("--legend")) {
     const std::string corner = cl.option("--legend");
-    if (corner == "top-right") spec.legend = viz::PlotSpec::Corner::TopRight;
-    else if (corner == "top-left") spec.legend = viz::PlotSpec::Corner::TopLeft;
-    else if (corner == "bottom-right") spec.legend = viz::PlotSpec::Corner::BottomRight;
-    else if (corner == "bottom-left") spec.legend = viz::PlotSpec::Corner::BottomLeft;
-    else throw InputError("--legend " + corner + ": expected top-right, top-left, bottom-right or bottom-left");
+    if (corner == "top-right")
+      spec.legend = viz::PlotSpec::Corner::TopRight;
+    else if (corner == "top-left")
+      spec.legend = viz::PlotSpec::Corner::TopLeft;
+    else if (corner == "bottom-right")
+      spec.legend = viz::PlotSpec::Corner::BottomRight;
+    else if (corner == "bottom-left")
+      spec.legend = viz::PlotSpec::Corner::BottomLeft;
+    else
+      throw InputError("--legend " + corner + ": expected top-right, top-left, bottom-right or bottom-left");
   }
   if (cl.has_option("--size") && !viz::parse_size(cl.option("--size"), spec.width, spec.height))
     throw InputError("--size " + cl.option("--size") + ": expected WIDTHxHEIGHT in pixels, e.g. 1200x800");
@@ -62,8 +68,11 @@ int plot_command(const CommandLine& cl) {
     for (const std::string& y : ys) {
       viz::PlotSeries s;
       const size_t k = spec.series.size();
-      s.label = labels.empty() ? (cl.positional.size() > 1 ? std::filesystem::path(file).parent_path().filename().string() + ": " : "") + y
-                               : labels[k];
+      s.label =
+          labels.empty()
+              ? (cl.positional.size() > 1 ? std::filesystem::path(file).parent_path().filename().string() + ": " : "") +
+                    y
+              : labels[k];
       s.x = table.column(x_name);
       s.y = table.column(y);
       s.style = points ? viz::PlotSeries::Style::LineAndPoints : viz::PlotSeries::Style::Line;

@@ -78,7 +78,8 @@ int ringdown_command(const CommandLine& cl) {
   if (cl.has_option("--t0")) options.start_time = real_option(cl, "--t0", false);
   if (cl.has_option("--trim")) {
     options.trim_periods = real_option(cl, "--trim", false);
-    if (options.trim_periods < 0.0) throw InputError("--trim " + cl.option("--trim") + ": expected a number of periods >= 0");
+    if (options.trim_periods < 0.0)
+      throw InputError("--trim " + cl.option("--trim") + ": expected a number of periods >= 0");
   }
   if (cl.has_option("--window")) options.window_periods = real_option(cl, "--window", true);
   const std::string plot = cl.option("--plot", "yes");
@@ -93,7 +94,8 @@ int ringdown_command(const CommandLine& cl) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": no such output folder");
   const std::string history = (fs::path(dir) / "history.csv").string();
   if (!fs::exists(history))
-    throw InputError(history + ": not found: pdamp ringdown needs a run with *DATABASE_HISTORY_NODE and *DATABASE_NODOUT");
+    throw InputError(history +
+                     ": not found: pdamp ringdown needs a run with *DATABASE_HISTORY_NODE and *DATABASE_NODOUT");
   int node = 0;
   if (cl.has_option("--node")) {
     node = whole_number_option(cl, "--node");
@@ -137,8 +139,10 @@ int ringdown_command(const CommandLine& cl) {
             << "fit_start: " << format_significant(r.t[r.fit_first], 10) << "\n"
             << "fit_end: " << format_significant(r.t[r.fit_last - 1], 10) << "\n"
             << "fit_points: " << r.fit.points << "\n"
-            << "fit_decay_db: " << format_significant(-r.fit.slope * (r.t[r.fit_last - 1] - r.t[r.fit_first]), 6) << "\n"
-            << "noise_floor_db: " << (r.floor_reached ? format_significant(r.floor_db, 6) : std::string("not reached")) << "\n"
+            << "fit_decay_db: " << format_significant(-r.fit.slope * (r.t[r.fit_last - 1] - r.t[r.fit_first]), 6)
+            << "\n"
+            << "noise_floor_db: " << (r.floor_reached ? format_significant(r.floor_db, 6) : std::string("not reached"))
+            << "\n"
             << "window_periods: " << format_significant(options.window_periods, 6) << "\n"
             << "windows: " << r.local.size() << "\n"
             << "ringdown_csv: " << ringdown_csv << "\n"
@@ -146,8 +150,8 @@ int ringdown_command(const CommandLine& cl) {
 
   if (plot == "yes") {
     viz::PlotSpec envelope_plot;
-    envelope_plot.title = "Ring-down of " + h.column + ": zeta = " + format_significant(r.zeta, 4) + ", f = " +
-                          format_significant(r.frequency, 5) + " Hz";
+    envelope_plot.title = "Ring-down of " + h.column + ": zeta = " + format_significant(r.zeta, 4) +
+                          ", f = " + format_significant(r.frequency, 5) + " Hz";
     envelope_plot.x_label = "time";
     envelope_plot.y_label = "envelope (dB re " + db_reference + ")";
     // One X display for both plots (viz/plot.h): a second Xvfb start would double the time.

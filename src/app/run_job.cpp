@@ -109,8 +109,9 @@ RunOutcome run_job(const RunRequest& request) {
                  "restart");
   if (restart) schedule.restore(restart->schedule);
 
-  Progress progress(model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
-                    request.terminal);
+  Progress progress(
+      model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
+      request.terminal);
   const auto wall_start = std::chrono::steady_clock::now();
   try {
     if (!restart) schedule.write_due(solver);
@@ -129,9 +130,9 @@ RunOutcome run_job(const RunRequest& request) {
         log.line("Stopped by " + name + " at t = " + format_real(solver.time()) + " (step " +
                  std::to_string(solver.steps()) + "); restart file " + path);
         log.performance(solver, seconds_since(wall_start));
-        throw RunInterrupted("stopped by " + name + " at t = " + format_real(solver.time()) + "; continue with --restart " +
-                                 path,
-                             128 + signal);
+        throw RunInterrupted(
+            "stopped by " + name + " at t = " + format_real(solver.time()) + "; continue with --restart " + path,
+            128 + signal);
       }
     }
     progress.finish();

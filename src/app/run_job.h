@@ -23,17 +23,17 @@ struct RunRequest {
   std::string deck;
   std::string out_dir;  ///< empty: the deck's name without extension, beside the deck
   std::vector<std::pair<std::string, std::string>> overrides;  ///< -D name=value
-  std::string restart;  ///< a restart_NNNNNN.h5 to continue from; empty: from the start
-  bool terminal = true; ///< the progress line on a terminal (off for batch rows)
+  std::string restart;   ///< a restart_NNNNNN.h5 to continue from; empty: from the start
+  bool terminal = true;  ///< the progress line on a terminal (off for batch rows)
 };
 
 struct RunOutcome {
   std::string out_dir;
   long long steps = 0;
-  double end_time = 0.0;      ///< simulated
+  double end_time = 0.0;  ///< simulated
   double wall_seconds = 0.0;
   long long particles = 0;
-  EnergyLedger energy;        ///< at the end
+  EnergyLedger energy;  ///< at the end
 };
 
 /// Reads the deck, runs it and writes the outputs. Bad input throws InputError before anything is

@@ -20,8 +20,8 @@ namespace pdamp {
 namespace {
 
 constexpr unsigned kGzipLevel = 4;
-constexpr hsize_t kSeriesChunk = 512;     // rows per chunk of a /history or /energy column
-constexpr hsize_t kFrameChunk = 16384;    // particles per chunk of a frame dataset
+constexpr hsize_t kSeriesChunk = 512;                   // rows per chunk of a /history or /energy column
+constexpr hsize_t kFrameChunk = 16384;                  // particles per chunk of a frame dataset
 constexpr std::chrono::milliseconds kFlushEvery{1000};  // wall time between updates of results.h5, at least
 
 /// The unit labels of the deck (`*UNITS`), or the words length, mass, time when it has none.
@@ -71,8 +71,8 @@ void set_string_attribute(hid_t loc, const char* name, const std::string& value)
 
 void double_attribute(hid_t loc, const char* name, double value) {
   h5::Handle space = h5::dataspace(checked(H5Screate(H5S_SCALAR), "scalar space"));
-  h5::Handle attr = h5::attribute(
-      checked(H5Acreate2(loc, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), name));
+  h5::Handle attr =
+      h5::attribute(checked(H5Acreate2(loc, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), name));
   checked(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "write attribute", name);
 }
 
@@ -108,8 +108,8 @@ class Series {
     rows_ = dims[0];
     if (keep_rows < 0) return;
     if (rows_ < static_cast<hsize_t>(keep_rows))
-      throw RunError("restart: results.h5 " + name + " has " + std::to_string(rows_) + " rows, the restart file expects " +
-                     std::to_string(keep_rows));
+      throw RunError("restart: results.h5 " + name + " has " + std::to_string(rows_) +
+                     " rows, the restart file expects " + std::to_string(keep_rows));
     rows_ = static_cast<hsize_t>(keep_rows);
     const hsize_t size[1] = {rows_};
     checked(H5Dset_extent(id, size), "cut back", name);
@@ -241,7 +241,9 @@ class Hdf5Writer : public OutputWriter {
     update([&](hid_t file) {
       append_pending(file);
       set_string_attribute(file, "run_status",
-                           end == RunEnd::Finished ? "finished" : end == RunEnd::Failed ? "failed" : "interrupted");
+                           end == RunEnd::Finished ? "finished"
+                           : end == RunEnd::Failed ? "failed"
+                                                   : "interrupted");
     });
   }
 
@@ -298,7 +300,8 @@ class Hdf5Writer : public OutputWriter {
     string_attribute(root, "deck", deck_text(model_.deck_path));
     { Table history(root, "/history", history_column_names(columns_), units_); }
     { Table energy(root, "/energy", energy_column_names(), units_); }
-    h5::Handle frames = h5::group(checked(H5Gcreate2(root, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames"));
+    h5::Handle frames =
+        h5::group(checked(H5Gcreate2(root, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames"));
     { Series times(frames.get(), "time", units_.time); }
     return file;
   }
@@ -363,12 +366,13 @@ class Hdf5Writer : public OutputWriter {
 
   void write_frame(hid_t frames, const FrameData& f) {
     const std::string name = frame_name(frame_count_);
-    h5::Handle g = h5::group(
-        checked(H5Gcreate2(frames, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames/" + name));
+    h5::Handle g =
+        h5::group(checked(H5Gcreate2(frames, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "/frames/" + name));
     double_attribute(g.get(), "time", f.time);
     const size_t n = f.ids.size();
     write_array(g.get(), "id", H5T_STD_I32LE, H5T_NATIVE_INT, 1, f.ids.data(), n, "");
-    write_array(g.get(), "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, f.radius.data(), n, units_.of(Quantity::Length));
+    write_array(g.get(), "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 1, f.radius.data(), n,
+                units_.of(Quantity::Length));
     write_array(g.get(), "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.position.data(), n,
                 units_.of(Quantity::Length));
     write_array(g.get(), "velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, f.velocity.data(), n,

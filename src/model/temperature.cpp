@@ -41,10 +41,10 @@ double value_at(Model& m, int curve_id, double t, const CurveField& f) {
     const double a1 = c->abscissa_scale * (c->points.back().first + c->abscissa_offset);
     const double lo = std::min(a0, a1), hi = std::max(a0, a1);
     if (t < lo || t > hi)
-      m.warnings.push_back("*" + std::string(f.keyword) + " " + f.field + " (" + f.property + "): T = " +
-                           format_real(t) + " is " + (t < lo ? "below" : "above") + " the temperatures of curve " +
-                           std::to_string(curve_id) + " (" + format_real(lo) + " to " + format_real(hi) +
-                           "): its end value " + format_significant(v) + " holds");
+      m.warnings.push_back("*" + std::string(f.keyword) + " " + f.field + " (" + f.property +
+                           "): T = " + format_real(t) + " is " + (t < lo ? "below" : "above") +
+                           " the temperatures of curve " + std::to_string(curve_id) + " (" + format_real(lo) + " to " +
+                           format_real(hi) + "): its end value " + format_significant(v) + " holds");
   }
   return v;
 }
@@ -63,8 +63,8 @@ const MaterialTemperatureCurves* first_with_curves(const Model& m, const char** 
 }
 
 void apply_material_curves(Model& m, const MaterialTemperatureCurves& tc, double t) {
-  Material& mat = *std::find_if(m.materials.begin(), m.materials.end(),
-                                [&](const Material& x) { return x.id == tc.material; });
+  Material& mat =
+      *std::find_if(m.materials.begin(), m.materials.end(), [&](const Material& x) { return x.id == tc.material; });
   const bool maxwell = mat.kind == MaterialKind::ViscoelasticMaxwell3;
   const std::string of = " of material " + std::to_string(mat.id);
   const std::string at = "at T = " + format_real(t) + ", ";
@@ -96,15 +96,15 @@ void apply_material_curves(Model& m, const MaterialTemperatureCurves& tc, double
     now.long_term_modulus = value_at(m, tc.long_term_modulus, t, {tc.where, kMatAdd, "LCEINF", "EINF" + of});
     if (!(now.long_term_modulus > 0.0))
       fail(tc.where, kMatAdd, "LCEINF",
-           at + "curve " + std::to_string(tc.long_term_modulus) + " gives EINF = " +
-               format_significant(now.long_term_modulus) + ": the modulus must be > 0");
+           at + "curve " + std::to_string(tc.long_term_modulus) +
+               " gives EINF = " + format_significant(now.long_term_modulus) + ": the modulus must be > 0");
   }
   if (tc.relaxation_time != 0) {
     now.relaxation_time = value_at(m, tc.relaxation_time, t, {tc.where, kMatAdd, "LCTAU", "TAU" + of});
     if (!(now.relaxation_time > 0.0))
       fail(tc.where, kMatAdd, "LCTAU",
-           at + "curve " + std::to_string(tc.relaxation_time) + " gives TAU = " +
-               format_significant(now.relaxation_time) + ": the relaxation time must be > 0");
+           at + "curve " + std::to_string(tc.relaxation_time) +
+               " gives TAU = " + format_significant(now.relaxation_time) + ": the relaxation time must be > 0");
   }
   if (tc.poisson_ratio != 0) {
     now.poisson_ratio = value_at(m, tc.poisson_ratio, t, {tc.where, kMatAdd, "LCPR", "PR" + of});
@@ -116,8 +116,8 @@ void apply_material_curves(Model& m, const MaterialTemperatureCurves& tc, double
   }
   if (maxwell && now.long_term_modulus > now.youngs_modulus)
     fail(tc.where, kMatAdd, tc.long_term_modulus != 0 ? "LCEINF" : "LCE",
-         at + "EINF = " + format_significant(now.long_term_modulus) + " exceeds E0 = " +
-             format_significant(now.youngs_modulus) + ": the long-term modulus must not exceed E0");
+         at + "EINF = " + format_significant(now.long_term_modulus) +
+             " exceeds E0 = " + format_significant(now.youngs_modulus) + ": the long-term modulus must not exceed E0");
   mat.card = card;
   mat.at_temperature = true;
   mat.youngs_modulus = now.youngs_modulus;

@@ -87,9 +87,11 @@ std::vector<std::string> read_csv_header(const std::string& path) {
     for (std::size_t k = 0; k < fields.size(); ++k) {
       names.push_back(trim(fields[k]));
       if (names.back().empty())
-        throw InputError(SourceLocation{path, line_number}, "", "", "header: column " + std::to_string(k + 1) + " has no name");
+        throw InputError(SourceLocation{path, line_number}, "", "",
+                         "header: column " + std::to_string(k + 1) + " has no name");
       if (!seen.insert(names.back()).second)
-        throw InputError(SourceLocation{path, line_number}, "", "", "header: column '" + names.back() + "' appears twice");
+        throw InputError(SourceLocation{path, line_number}, "", "",
+                         "header: column '" + names.back() + "' appears twice");
     }
     return names;
   }
@@ -127,7 +129,8 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
     if (fields.size() != table.names.size())
       throw InputError(where, "", "",
                        "the row has " + std::to_string(fields.size()) + " fields, the header " +
-                           std::to_string(table.names.size()) + (fields.size() < table.names.size() ? " (a truncated file?)" : ""));
+                           std::to_string(table.names.size()) +
+                           (fields.size() < table.names.size() ? " (a truncated file?)" : ""));
     for (std::size_t k = 0; k < fields.size(); ++k) {
       if (!wanted[k]) continue;
       double value = 0.0;

@@ -52,8 +52,9 @@ SettledSpan find_settled_start(const std::vector<double>& t, const std::vector<d
       static_cast<std::size_t>(std::max(1, options.min_settled_periods)),
       static_cast<std::size_t>(std::ceil(options.reference_fraction * static_cast<double>(s.periods))));
   if (s.periods < reference + 1)
-    throw InputError(describe(d) + ": the dwell holds " + std::to_string(s.periods) + " whole forcing periods; at least " +
-                     std::to_string(reference + 1) + " are needed (a longer DWELL?)");
+    throw InputError(describe(d) + ": the dwell holds " + std::to_string(s.periods) +
+                     " whole forcing periods; at least " + std::to_string(reference + 1) +
+                     " are needed (a longer DWELL?)");
   for (std::size_t j = 0; j < s.periods; ++j)
     if (p.starts[j + 1] < p.starts[j] + 4)
       throw InputError(describe(d) + ": history.csv has " + std::to_string(p.starts[j + 1] - p.starts[j]) +
@@ -81,8 +82,8 @@ SettledSpan find_settled_start(const std::vector<double>& t, const std::vector<d
   // A block agrees with the reference when their difference is within the tolerance or within what
   // the scatter alone makes of a block mean (noise_factor standard deviations of it).
   const double allowed =
-      std::abs(ref) * std::max(options.settle_tolerance,
-                               options.noise_factor * s.scatter * std::sqrt(2.0 / static_cast<double>(m)));
+      std::abs(ref) *
+      std::max(options.settle_tolerance, options.noise_factor * s.scatter * std::sqrt(2.0 / static_cast<double>(m)));
   std::size_t agreeing = 0;
   while (agreeing + 1 < blocks && std::abs(block_fit(agreeing + 1) - ref) <= allowed) ++agreeing;
   s.settled = agreeing >= 1;

@@ -46,16 +46,16 @@ SettledSpan find_settled_start(const std::vector<double>& t, const std::vector<d
 
 /// One dwell's steady state.
 struct FrfPoint {
-  double frequency = 0.0;        ///< forcing frequency (Hz)
-  double amplitude = 0.0;        ///< response amplitude (signal units)
+  double frequency = 0.0;  ///< forcing frequency (Hz)
+  double amplitude = 0.0;  ///< response amplitude (signal units)
   /// Phase of the response relative to the force (degrees, in (-180, 180]): the response is
   /// amplitude sin(force phase + phase), so a lagging response has a negative phase (a displacement
   /// of a mass-spring: 0 well below resonance, -90 at it, towards -180 above).
   double phase_deg = 0.0;
-  double force_amplitude = 0.0;  ///< force units
-  double receptance = 0.0;       ///< amplitude / force_amplitude (signal units per force unit)
-  double offset = 0.0;           ///< the fit's constant term (signal units): a static sag, a drift
-  double settled_from = 0.0;     ///< time at which the fitted part starts (time units)
+  double force_amplitude = 0.0;     ///< force units
+  double receptance = 0.0;          ///< amplitude / force_amplitude (signal units per force unit)
+  double offset = 0.0;              ///< the fit's constant term (signal units): a static sag, a drift
+  double settled_from = 0.0;        ///< time at which the fitted part starts (time units)
   std::size_t settled_periods = 0;  ///< whole forcing periods fitted
   std::size_t dwell_periods = 0;    ///< whole forcing periods in the dwell
   bool settled = false;             ///< see SettledSpan

@@ -14,9 +14,9 @@ std::string history_column(int node, int dof, char kind);
 std::vector<int> history_nodes(const std::vector<std::string>& header);
 
 struct HistorySignal {
-  std::string column;       ///< e.g. "12.uz"
-  std::vector<double> t;    ///< time units
-  std::vector<double> x;    ///< length, length/time or length/time^2
+  std::string column;     ///< e.g. "12.uz"
+  std::vector<double> t;  ///< time units
+  std::vector<double> x;  ///< length, length/time or length/time^2
 };
 
 /// Reads column history_column(node, dof, kind) and `t` of `path`. Throws InputError naming the

@@ -163,9 +163,10 @@ RingdownResult analyse_ringdown(const std::vector<double>& t_in, const std::vect
       x.push_back(x_in[i]);
     }
   if (t.size() < 4)
-    throw InputError("ring-down: " + std::to_string(t.size()) + " samples from t = " +
-                     format_real(std::isnan(options.start_time) ? (t_in.empty() ? 0.0 : t_in.front()) : options.start_time) +
-                     " on; a decay needs many more");
+    throw InputError(
+        "ring-down: " + std::to_string(t.size()) + " samples from t = " +
+        format_real(std::isnan(options.start_time) ? (t_in.empty() ? 0.0 : t_in.front()) : options.start_time) +
+        " on; a decay needs many more");
   const UniformSignal uniform = make_uniform(t, x);
   RingdownResult r;
   r.resampled = uniform.resampled;
@@ -213,8 +214,10 @@ RingdownResult analyse_ringdown(const std::vector<double>& t_in, const std::vect
 
   // 6. Sliding windows over the fit's span.
   const double period_samples = 1.0 / (r.frequency * dt);
-  const std::size_t width = std::max<std::size_t>(static_cast<std::size_t>(std::llround(options.window_periods * period_samples)), 3);
-  const std::size_t step = std::max<std::size_t>(static_cast<std::size_t>(std::llround(options.window_step_periods * period_samples)), 1);
+  const std::size_t width =
+      std::max<std::size_t>(static_cast<std::size_t>(std::llround(options.window_periods * period_samples)), 3);
+  const std::size_t step =
+      std::max<std::size_t>(static_cast<std::size_t>(std::llround(options.window_step_periods * period_samples)), 1);
   for (std::size_t first = r.fit_first; first + width <= r.fit_last; first += step) {
     const std::size_t last = first + width;
     const LineFit f = fit_line(r.t, r.envelope_db, first, last);

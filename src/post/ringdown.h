@@ -38,11 +38,11 @@ struct RingdownOptions {
 /// The damping of one sliding window.
 struct LocalDamping {
   double t_start = 0.0, t_end = 0.0;  ///< time units
-  double amplitude = 0.0;     ///< geometric mean of the envelope over the window (signal units)
-  double amplitude_db = 0.0;  ///< 20 log10(amplitude / reference) (dB)
-  double zeta = 0.0;          ///< damping ratio from the window's envelope slope (-)
-  double frequency = 0.0;     ///< damped frequency from the window's phase slope (Hz)
-  double r_squared = 0.0;     ///< of the window's straight-line fit
+  double amplitude = 0.0;             ///< geometric mean of the envelope over the window (signal units)
+  double amplitude_db = 0.0;          ///< 20 log10(amplitude / reference) (dB)
+  double zeta = 0.0;                  ///< damping ratio from the window's envelope slope (-)
+  double frequency = 0.0;             ///< damped frequency from the window's phase slope (Hz)
+  double r_squared = 0.0;             ///< of the window's straight-line fit
 };
 
 struct RingdownResult {
@@ -52,18 +52,18 @@ struct RingdownResult {
   std::vector<double> envelope;     ///< A = |z| of the signal less its offset (signal units)
   std::vector<double> envelope_db;  ///< 20 log10(A / reference) (dB)
   std::vector<double> phase;        ///< unwrapped arg z (rad)
-  double offset = 0.0;       ///< the equilibrium the decay oscillates about, removed before the transform (signal units)
-  bool resampled = false;    ///< the samples were off a uniform grid and were interpolated (uniform_samples.h)
-  std::size_t trim_samples = 0;             ///< samples dropped at each end (trim_periods periods)
+  double offset = 0.0;     ///< the equilibrium the decay oscillates about, removed before the transform (signal units)
+  bool resampled = false;  ///< the samples were off a uniform grid and were interpolated (uniform_samples.h)
+  std::size_t trim_samples = 0;                 ///< samples dropped at each end (trim_periods periods)
   std::size_t valid_first = 0, valid_last = 0;  ///< [first, last): the samples left after the trim
   std::size_t fit_first = 0, fit_last = 0;      ///< [first, last): the straight-line fit's samples
-  bool floor_reached = false;  ///< the envelope levels off at a noise floor before the record ends
-  double floor_db = 0.0;       ///< that floor (dB), when reached
-  LineFit fit;                 ///< envelope_db against t: slope in dB per time unit
-  double frequency = 0.0;          ///< damped frequency fd from the slope of the phase (Hz)
-  double natural_frequency = 0.0;  ///< fn = sqrt(fd^2 + (sigma / 2 pi)^2), sigma the decay rate (Hz)
-  double zeta = 0.0;               ///< -slope / (kDbDecayConstant fn) (-)
-  std::vector<LocalDamping> local;  ///< the sliding windows, in time order
+  bool floor_reached = false;                   ///< the envelope levels off at a noise floor before the record ends
+  double floor_db = 0.0;                        ///< that floor (dB), when reached
+  LineFit fit;                                  ///< envelope_db against t: slope in dB per time unit
+  double frequency = 0.0;                       ///< damped frequency fd from the slope of the phase (Hz)
+  double natural_frequency = 0.0;               ///< fn = sqrt(fd^2 + (sigma / 2 pi)^2), sigma the decay rate (Hz)
+  double zeta = 0.0;                            ///< -slope / (kDbDecayConstant fn) (-)
+  std::vector<LocalDamping> local;              ///< the sliding windows, in time order
 };
 
 /// Analyses the free decay `x` sampled at times `t` (any spacing; see uniform_samples.h).

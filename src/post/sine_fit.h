@@ -8,10 +8,10 @@
 namespace pdamp::post {
 
 struct SineFit {
-  double offset = 0.0;      ///< a (signal units)
-  double cos_coef = 0.0;    ///< b (signal units)
-  double sin_coef = 0.0;    ///< c (signal units)
-  double amplitude = 0.0;   ///< sqrt(b^2 + c^2) (signal units)
+  double offset = 0.0;     ///< a (signal units)
+  double cos_coef = 0.0;   ///< b (signal units)
+  double sin_coef = 0.0;   ///< c (signal units)
+  double amplitude = 0.0;  ///< sqrt(b^2 + c^2) (signal units)
   /// rad, in (-pi, pi]: the fit is a + amplitude cos(w (t - t0) + phase), i.e. phase = atan2(-c, b).
   double phase = 0.0;
   double rms_residual = 0.0;  ///< root mean square of x - fit over the points (signal units)

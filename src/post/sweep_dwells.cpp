@@ -31,8 +31,8 @@ std::vector<StepSweep> read_sweep_dwells(const std::string& path) {
     if (sweeps.empty()) throw InputError(where + "the first row must be step 0");
     StepSweep& s = sweeps.back();
     if (step[i] != static_cast<double>(s.dwells.size()))
-      throw InputError(where + "step " + format_real(step[i]) + " follows step " +
-                       std::to_string(s.dwells.size() - 1) + " (steps run 0, 1, 2, ... in each sweep)");
+      throw InputError(where + "step " + format_real(step[i]) + " follows step " + std::to_string(s.dwells.size() - 1) +
+                       " (steps run 0, 1, 2, ... in each sweep)");
     if (static_cast<int>(node[i]) != s.node || static_cast<int>(dof[i]) != s.dof)
       throw InputError(where + "node and dof change within a sweep");
     if (!(frequency[i] > 0.0)) throw InputError(where + "column frequency: must be > 0");
@@ -47,8 +47,8 @@ std::vector<StepSweep> read_sweep_dwells(const std::string& path) {
     if (!s.dwells.empty()) {
       const Dwell& before = s.dwells.back();
       // Kept in [0, 2 pi): many dwells add up to a large phase, and its digits matter only mod 2 pi.
-      d.phase_at_start =
-          std::fmod(before.phase_at_start + 2.0 * M_PI * before.frequency * (before.t_end - before.t_start), 2.0 * M_PI);
+      d.phase_at_start = std::fmod(
+          before.phase_at_start + 2.0 * M_PI * before.frequency * (before.t_end - before.t_start), 2.0 * M_PI);
     }
     s.dwells.push_back(d);
   }

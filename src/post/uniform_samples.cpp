@@ -36,8 +36,8 @@ UniformSignal make_uniform(const std::vector<double>& t, const std::vector<doubl
   for (std::size_t i = 0; i + 1 < n; ++i) {
     spacing[i] = t[i + 1] - t[i];
     if (!(spacing[i] > 0.0))
-      throw InputError("the times do not increase at sample " + std::to_string(i + 2) + " (t = " +
-                       format_real(t[i + 1]) + " after " + format_real(t[i]) + ")");
+      throw InputError("the times do not increase at sample " + std::to_string(i + 2) +
+                       " (t = " + format_real(t[i + 1]) + " after " + format_real(t[i]) + ")");
   }
   std::nth_element(spacing.begin(), spacing.begin() + static_cast<long>(spacing.size() / 2), spacing.end());
   const double h = spacing[spacing.size() / 2];
@@ -55,7 +55,8 @@ UniformSignal make_uniform(const std::vector<double>& t, const std::vector<doubl
     return out;
   }
   out.resampled = true;
-  const std::vector<double> tt(t.begin(), t.begin() + static_cast<long>(n)), xx(x.begin(), x.begin() + static_cast<long>(n));
+  const std::vector<double> tt(t.begin(), t.begin() + static_cast<long>(n)),
+      xx(x.begin(), x.begin() + static_cast<long>(n));
   const std::vector<double> m = spline_moments(tt, xx);
   const std::size_t count = static_cast<std::size_t>(std::floor((tt.back() - tt[0]) / h * (1.0 + 1e-12))) + 1;
   out.x.resize(count);

@@ -8,7 +8,6 @@
 // Asserted at every frequency of both sweeps: amplitude within 1 %, phase within 0.5 degrees, and the
 // complex receptance within 1 %; the peak at the dwell nearest resonance; every dwell settled.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -53,11 +52,11 @@ std::complex<double> receptance(double hz) {
 
 std::string sweep_deck(double f1, double f2) {
   const double dt = 2.0 * M_PI / std::sqrt(kStiffness / kMass) / 400.0;
-  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(kMass) + "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " +
-         num(kStiffness) + ", " + num(kDamping) + "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" +
-         "*LOAD_NODE_SWEEP\n1, 3, " + num(kForce) + ", " + num(f1) + ", " + num(f2) + ", 1, 0.8, 7\n" +
-         "*CONTROL_TERMINATION\n5.6,\n*CONTROL_TIMESTEP\n" + num(dt) + ",\n*DATABASE_HISTORY_NODE\n1\n" +
-         "*DATABASE_NODOUT\n" + num(2 * dt) + ",\n*END\n";
+  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(kMass) +
+         "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(kStiffness) + ", " + num(kDamping) +
+         "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" + "*LOAD_NODE_SWEEP\n1, 3, " + num(kForce) + ", " + num(f1) +
+         ", " + num(f2) + ", 1, 0.8, 7\n" + "*CONTROL_TERMINATION\n5.6,\n*CONTROL_TIMESTEP\n" + num(dt) +
+         ",\n*DATABASE_HISTORY_NODE\n1\n" + "*DATABASE_NODOUT\n" + num(2 * dt) + ",\n*END\n";
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 // period error at T/800 is ~3e-6), every sliding window's zeta within 2 % (a linear decay has one
 // damping at every amplitude), and the same zeta from the acceleration in dB re 1 g.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -51,8 +50,9 @@ std::map<std::string, std::string> keys(const std::string& out) {
 std::string decay_deck(double zeta, double t_end) {
   const double c = 2.0 * zeta * std::sqrt(kStiffness * kMass);
   const double dt = 2.0 * M_PI / std::sqrt(kStiffness / kMass) / 800.0;
-  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(kMass) + "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " +
-         num(kStiffness) + ", " + num(c) + "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" +
+  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(kMass) +
+         "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(kStiffness) + ", " + num(c) +
+         "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" +
          "*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, 0.001\n*CONTROL_TERMINATION\n" + num(t_end) +
          ",\n*CONTROL_TIMESTEP\n" + num(dt) + ",\n*DATABASE_HISTORY_NODE\n1\n*DATABASE_NODOUT\n" + num(10 * dt) +
          ",\n*END\n";
@@ -78,9 +78,10 @@ TEST_CASE("ring-down of a linear free decay returns the deck's zeta and damped f
     const double wn = std::sqrt(kStiffness / kMass), fd = wn * std::sqrt(1 - zeta * zeta) / (2 * M_PI);
     const double measured = std::stod(k.at("zeta")), frequency = std::stod(k.at("frequency"));
     const double with_54_6 = -std::stod(k.at("slope_db")) / (54.6 * std::stod(k.at("natural_frequency")));
-    std::printf("ringdown, deck zeta %.4g: zeta %.8g (error %.2e), with 54.6: error %.2e; fd %.8g Hz (exact %.8g, "
-                "error %.2e)\n",
-                zeta, measured, measured / zeta - 1, with_54_6 / zeta - 1, frequency, fd, frequency / fd - 1);
+    std::printf(
+        "ringdown, deck zeta %.4g: zeta %.8g (error %.2e), with 54.6: error %.2e; fd %.8g Hz (exact %.8g, "
+        "error %.2e)\n",
+        zeta, measured, measured / zeta - 1, with_54_6 / zeta - 1, frequency, fd, frequency / fd - 1);
     INFO("deck zeta " << zeta);
     CHECK(k.at("signal") == "1.uz");  // the default: first history node, the DOF that moves
     CHECK(std::abs(measured / zeta - 1) < 2e-4);

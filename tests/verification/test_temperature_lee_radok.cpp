@@ -6,9 +6,8 @@
 //   T: it falls where the loss tangent tan(delta) at the impact's frequency rises, and rises where it
 //   falls (glassy -> transition -> rubbery). A run that ignored the curves, or read them backwards,
 //   fails.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -36,8 +35,10 @@ const double kTmid = std::sqrt(hertz_time(3.0e9) * hertz_time(1.0e9));
 struct Point {
   double t, e0, einf, tau;
 };
-const std::vector<Point> kCurve = {{20.0, 3.2e9, 0.9e9, 1e3 * kTmid}, {50.0, 3.0e9, 1.0e9, 10.0 * kTmid},
-                                   {80.0, 2.8e9, 1.0e9, 0.3 * kTmid}, {110.0, 2.6e9, 1.1e9, 1e-2 * kTmid},
+const std::vector<Point> kCurve = {{20.0, 3.2e9, 0.9e9, 1e3 * kTmid},
+                                   {50.0, 3.0e9, 1.0e9, 10.0 * kTmid},
+                                   {80.0, 2.8e9, 1.0e9, 0.3 * kTmid},
+                                   {110.0, 2.6e9, 1.1e9, 1e-2 * kTmid},
                                    {140.0, 2.5e9, 1.2e9, 1e-3 * kTmid}};
 
 std::string g17(double v) {
@@ -65,10 +66,12 @@ std::string curve(int id, double Point::*field) {
 
 // The sphere's restitution; `material` holds the particle material (MID 1), `extra` what else.
 double restitution(const std::string& material, const std::string& extra = "") {
-  const std::string deck = box_deck("*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-                                    "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
-                                    "*CONTROL_TERMINATION\n1.0\n" + extra,
-                                    "-0.1, -0.1, -0.1, 0.1, 0.1, 0.1", material);
+  const std::string deck = box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
+      "*CONTROL_TERMINATION\n1.0\n" +
+          extra,
+      "-0.1, -0.1, -0.1, 0.1, 0.1, 0.1", material);
   DeckRun run(deck);
   bool touched = false;
   for (int k = 0; k < 20000000; ++k) {

@@ -2,7 +2,6 @@
 // bytes for any -j and under mpirun, the ring-down column of a free decay, a bad table refused
 // before anything runs, a failing row that leaves the others alone, and a stop signal.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +36,8 @@ std::string drop_deck() {
          "*DATABASE_NODOUT\n1.0e-4,\n*DATABASE_GLSTAT\n1.0e-4,\n*END\n";
 }
 
-const char* kDropTable = "name, DT, G\nearth, 0.0, -9.81\ndouble_g, 0, -19.62\nunstable, 3.0e-4, -9810.0\nmoon, 0.0, -1.62\n";
+const char* kDropTable =
+    "name, DT, G\nearth, 0.0, -9.81\ndouble_g, 0, -19.62\nunstable, 3.0e-4, -9810.0\nmoon, 0.0, -1.62\n";
 
 // The master node alone on a spring and dashpot (m = 2, k = 8e4: fn = 31.8 Hz), released from
 // 1 mm: a free decay whose damping ratio is the parameter ZETA.
@@ -105,8 +105,7 @@ double seconds_of(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST_CASE("batch: every row in its folder, -j1 and -j2 give the same summary, a failing row exits 1",
-          "[app][batch]") {
+TEST_CASE("batch: every row in its folder, -j1 and -j2 give the same summary, a failing row exits 1", "[app][batch]") {
   TempDir dir;
   const std::string deck = dir.write("drop.k", drop_deck());
   const std::string table = dir.write("params.csv", kDropTable);
@@ -173,7 +172,8 @@ TEST_CASE("batch: every row in its folder, -j1 and -j2 give the same summary, a 
   CHECK(s.at(3, "e_dissipated") == "");
   // Timings only in batch.log.
   CHECK_THAT(summary, !Catch::Contains(" s,"));
-  CHECK_THAT(read_file(out / "batch.log"), Catch::Contains("row 3 (unstable): failed") && Catch::Contains(" s, rank 0"));
+  CHECK_THAT(read_file(out / "batch.log"),
+             Catch::Contains("row 3 (unstable): failed") && Catch::Contains(" s, rank 0"));
   CHECK_THAT(one.out, Catch::Contains("row 1 (earth): ok") && Catch::Contains("row 3 (unstable): failed"));
 }
 
@@ -213,11 +213,11 @@ TEST_CASE("batch: a bad table exits 2, names the line and column, and runs nothi
     const char* expect;
   };
   const Case cases[] = {
-      {"DT, GX\n0.0, -9.81\n", "t.csv:1: column 2 (GX): the deck"},             // not a parameter
-      {"DT, G\n0.0, -9.81\n0.0\n", "t.csv:3: 1 field where the header"},        // ragged
-      {"DT, G\n0.0, -9.81\n0.0, \n", "t.csv:3: column 2 (G): empty cell"},      // empty cell
+      {"DT, GX\n0.0, -9.81\n", "t.csv:1: column 2 (GX): the deck"},         // not a parameter
+      {"DT, G\n0.0, -9.81\n0.0\n", "t.csv:3: 1 field where the header"},    // ragged
+      {"DT, G\n0.0, -9.81\n0.0, \n", "t.csv:3: column 2 (G): empty cell"},  // empty cell
       {"DT, G\n0.0, -9.81\n\nfast, -1\n", "t.csv:4: column 1 (DT): 'fast' is not a number"},
-      {"G, DT\n-9.81, -1.0\n", "t.csv:2: column 2 (DT): DT=-1.0: "},            // the deck refuses the value
+      {"G, DT\n-9.81, -1.0\n", "t.csv:2: column 2 (DT): DT=-1.0: "},  // the deck refuses the value
       {"name, G\na, -1\na, -2\n", "t.csv:3: column 1 (name): 'a' also names the row on line 2"},
       {"name, G\n../up, -1\n", "t.csv:2: column 1 (name): '../up' is not a usable folder name"},
       {"DT, G\n", "t.csv:1: the parameter table has a header but no rows"},
@@ -234,7 +234,7 @@ TEST_CASE("batch: a bad table exits 2, names the line and column, and runs nothi
   CHECK(missing.status == 2);
   CHECK_THAT(missing.err, Catch::Contains("none.csv: cannot open"));
   const std::string table = dir.write("ok.csv", "G\n-9.81\n");
-  CHECK(run_pdamp("batch " + deck, dir.path()).status == 2);                            // no --table
+  CHECK(run_pdamp("batch " + deck, dir.path()).status == 2);  // no --table
   CHECK(run_pdamp("batch " + deck + " --table " + table + " -j 0", dir.path()).status == 2);
   CHECK(run_pdamp("batch " + deck + " --table " + table + " -D G=1", dir.path()).status == 2);
   CHECK_FALSE(fs::exists(dir.path() / "drop_batch"));
@@ -250,10 +250,10 @@ TEST_CASE("batch: SIGTERM stops the row under way with a restart file and rows n
   // The signal goes once the first row's run has started (its log is there), however loaded the
   // machine: the batch's handlers are installed by then.
   const std::string status = (dir.path() / "status.txt").string();
-  const std::string command = quoted(PDAMP_BINARY) + " batch " + deck + " --table " + table + " -o " + out.string() +
-                              " > " + capture.string() + " 2>&1 & p=$!; for i in $(seq 6000); do [ -e '" +
-                              (out / "row_001" / "pdamp.log").string() +
-                              "' ] && break; sleep 0.01; done; sleep 0.2; kill -TERM $p; wait $p; echo $? > '" + status + "'";
+  const std::string command =
+      quoted(PDAMP_BINARY) + " batch " + deck + " --table " + table + " -o " + out.string() + " > " + capture.string() +
+      " 2>&1 & p=$!; for i in $(seq 6000); do [ -e '" + (out / "row_001" / "pdamp.log").string() +
+      "' ] && break; sleep 0.01; done; sleep 0.2; kill -TERM $p; wait $p; echo $? > '" + status + "'";
   REQUIRE(std::system(command.c_str()) == 0);
   INFO(read_file(capture));
   CHECK(read_file(status) == "143\n");
@@ -272,8 +272,8 @@ TEST_CASE("batch: under mpirun -np 2 the ranks share the rows and the summary is
   TempDir dir;
   const std::string deck = dir.write("drop.k", drop_deck());
   const std::string table = dir.write("params.csv", kDropTable);
-  const auto threaded = run_pdamp("batch " + deck + " --table " + table + " -j 2 -o " + (dir.path() / "t").string(),
-                                  dir.path());
+  const auto threaded =
+      run_pdamp("batch " + deck + " --table " + table + " -j 2 -o " + (dir.path() / "t").string(), dir.path());
   REQUIRE(threaded.status == 1);
   const fs::path mpi_out = dir.path() / "m", capture = dir.path() / "mpirun.txt";
   const std::string command =
@@ -305,8 +305,9 @@ TEST_CASE("batch: a structure held by a prescribed motion until DEATH is a free 
   // The decay deck held at its initial displacement for 0.3 s, then released (a Table 1 settling
   // hold), and the same held to the end (driven: no zeta).
   std::string held = decay_deck();
-  held.replace(held.find("*CONTROL_TERMINATION"), 0,
-               "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 9, 0.001, 0, &DEATH, 0.0\n*DEFINE_CURVE\n9\n0.0, 1.0\n1.0e6, 1.0\n");
+  held.replace(
+      held.find("*CONTROL_TERMINATION"), 0,
+      "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 9, 0.001, 0, &DEATH, 0.0\n*DEFINE_CURVE\n9\n0.0, 1.0\n1.0e6, 1.0\n");
   held.replace(held.find("R T_END, 1.0"), 12, "R T_END, 1.3, R DEATH, 0.3");
   const std::string deck = dir.write("held.k", held);
   const std::string table = dir.write("death.csv", "name,DEATH\nreleased,0.3\nheld,0\n");

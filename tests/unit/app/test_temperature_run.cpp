@@ -2,7 +2,6 @@
 // temperature curves at *CONTROL_TEMPERATURE T writes the same bytes of history.csv and energy.csv
 // as the same deck with the values at T written on its cards.
 #include <catch2/catch.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -50,18 +49,19 @@ std::string ring_down(const std::string& materials, const std::string& contact) 
 
 TEST_CASE("run: temperature curves at T give the bytes of the deck with the values at T on its cards",
           "[app][run][temperature]") {
-  const std::string with_curves = ring_down(
-      "*CONTROL_TEMPERATURE\n" + g17(kT) + "\n"
-      "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, 3.0e9, 3.0e6, 1.0, 0.35\n"
-      "*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n*MAT_RIGID\n3, 7850.0, 200.0e9, 0.30\n"
-      "*MAT_ADD_TEMPERATURE_CURVES\n1, 11, 12, 13, 14\n3, 10\n"
-      "*DEFINE_CURVE\n10\n20.0, 200.0e9\n300.0, 186.0e9\n"
-      "*DEFINE_CURVE\n11\n20.0, 3.0e9\n100.0, 2.2e9\n200.0, 1.6e9\n"
-      "*DEFINE_CURVE\n12\n20.0, 3.0e6\n200.0, 4.5e6\n"
-      "*DEFINE_CURVE\n13, 0, 1.0, 1.0e-6\n100.0, 3.0e3\n120.0, 1.0e2\n140.0, 2.0e1\n"
-      "*DEFINE_CURVE\n14\n20.0, 0.35\n160.0, 0.45\n"
-      "*DEFINE_CURVE\n20\n20.0, 0.30\n160.0, 0.60\n*DEFINE_CURVE\n21\n20.0, 0.20\n160.0, 0.40\n",
-      "*CONTACT_PARTICLE\n0.3, 0.2, 3\n20, 21\n");
+  const std::string with_curves =
+      ring_down("*CONTROL_TEMPERATURE\n" + g17(kT) +
+                    "\n"
+                    "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, 3.0e9, 3.0e6, 1.0, 0.35\n"
+                    "*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n*MAT_RIGID\n3, 7850.0, 200.0e9, 0.30\n"
+                    "*MAT_ADD_TEMPERATURE_CURVES\n1, 11, 12, 13, 14\n3, 10\n"
+                    "*DEFINE_CURVE\n10\n20.0, 200.0e9\n300.0, 186.0e9\n"
+                    "*DEFINE_CURVE\n11\n20.0, 3.0e9\n100.0, 2.2e9\n200.0, 1.6e9\n"
+                    "*DEFINE_CURVE\n12\n20.0, 3.0e6\n200.0, 4.5e6\n"
+                    "*DEFINE_CURVE\n13, 0, 1.0, 1.0e-6\n100.0, 3.0e3\n120.0, 1.0e2\n140.0, 2.0e1\n"
+                    "*DEFINE_CURVE\n14\n20.0, 0.35\n160.0, 0.45\n"
+                    "*DEFINE_CURVE\n20\n20.0, 0.30\n160.0, 0.60\n*DEFINE_CURVE\n21\n20.0, 0.20\n160.0, 0.40\n",
+                "*CONTACT_PARTICLE\n0.3, 0.2, 3\n20, 21\n");
   const std::string on_cards = ring_down(
       "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, " + g17(between(kT, 100.0, 2.2e9, 200.0, 1.6e9)) + ", " +
           g17(between(kT, 20.0, 3.0e6, 200.0, 4.5e6)) + ", " + g17(between(kT, 100.0, 3.0e3, 120.0, 1.0e2, 1.0e-6)) +

@@ -3,7 +3,6 @@
 // model; the summary shows both; a T outside a curve warns; every fault names file, line, keyword
 // and field.
 #include <catch2/catch.hpp>
-
 #include <sstream>
 #include <string>
 
@@ -28,8 +27,11 @@ std::string deck(const std::string& temperature = "*CONTROL_TEMPERATURE\n87.5\n"
          "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
          "*MAT_ELASTIC\n1, 7800.0, 210.0e9, 0.30\n"
          "*MAT_VISCOELASTIC_MAXWELL3\n2, 1190.0, 3.0e9, 3.0e6, 1.0e-3, 0.35\n"
-         "*MAT_RIGID\n3, 7850.0, " + wall_e + ", 0.30\n"
-         "*MAT_ADD_TEMPERATURE_CURVES\n" + add +
+         "*MAT_RIGID\n3, 7850.0, " +
+         wall_e +
+         ", 0.30\n"
+         "*MAT_ADD_TEMPERATURE_CURVES\n" +
+         add +
          "*DEFINE_CURVE\n10\n20.0, 200.0e9\n300.0, 186.0e9\n"
          "*DEFINE_CURVE\n11\n20.0, 3.0e9\n100.0, 2.2e9\n200.0, 1.6e9\n"
          "*DEFINE_CURVE\n12\n20.0, 3.0e6\n200.0, 4.5e6\n"
@@ -40,7 +42,8 @@ std::string deck(const std::string& temperature = "*CONTROL_TEMPERATURE\n87.5\n"
          "*PART\nsteel balls\n1, 0, 1\npolymer balls\n2, 0, 2\nwall\n3, 0, 3\n"
          "*CAVITY_BOX\n1, 1, 3, -0.01, -0.01, -0.01, 0.01, 0.01, 0.01\n"
          "*PARTICLE_GENERATE\n1, 1, 3, 2.0e-3, 5\n2, 1, 3, 2.5e-3, 6\n"
-         "*CONTACT_PARTICLE\n" + contact + "*CONTROL_TERMINATION\n0.1\n*END\n";
+         "*CONTACT_PARTICLE\n" +
+         contact + "*CONTROL_TERMINATION\n0.1\n*END\n";
 }
 
 // Linear between (x0, y0) and (x1, y1) at x, scaled by sfo: Curve::value's own arithmetic.
@@ -78,9 +81,8 @@ void expect_error(const std::string& text, const Expected& x) {
     CHECK(e.keyword() == x.keyword);
     CHECK(e.field() == x.field);
     CHECK_THAT(e.message(), Contains(x.message_part));
-    CHECK_THAT(std::string(e.what()),
-               Contains(path + ":" + std::to_string(line_of(text, x.line_text)) + ": *" + x.keyword + ": field " +
-                        x.field + ": "));
+    CHECK_THAT(std::string(e.what()), Contains(path + ":" + std::to_string(line_of(text, x.line_text)) + ": *" +
+                                               x.keyword + ": field " + x.field + ": "));
     return;
   }
   FAIL("the deck read without an error");
@@ -234,8 +236,7 @@ TEST_CASE("temperature: each fault of the temperature cards names keyword and fi
   }
   SECTION("EINF above E0 at T") {
     // E0 from curve 12 (4.5e6 at 200), EINF from curve 11 (1.6e9 at 200).
-    expect_error(deck("*CONTROL_TEMPERATURE\n200.0\n", "2, 12, 11\n"),
-                 {"2, 12, 11", mat, "LCEINF", "exceeds E0 = "});
+    expect_error(deck("*CONTROL_TEMPERATURE\n200.0\n", "2, 12, 11\n"), {"2, 12, 11", mat, "LCEINF", "exceeds E0 = "});
   }
   SECTION("negative friction at T") {
     expect_error(deck("*CONTROL_TEMPERATURE\n100.0\n", "", "0.3, , 1\n0, 21\n"),

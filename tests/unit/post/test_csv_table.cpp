@@ -1,7 +1,6 @@
 // post/csv_table.h: named columns from a CSV with a header; every error names the file, and the
 // line and column where there is one.
 #include <catch2/catch.hpp>
-
 #include <functional>
 #include <string>
 
@@ -48,14 +47,17 @@ TEST_CASE("csv table: errors name the file, the line and the column", "[post][cs
   // A column that is not parsed is not checked.
   CHECK_NOTHROW(read_csv_table(bad, {"b"}));
   const std::string short_row = dir.write("short.csv", "t,a,b\n0,1,2\n1,2\n");
-  CHECK_THAT(message([&] { read_csv_table(short_row); }), Contains("short.csv:3:") && Contains("2 fields") && Contains("truncated"));
+  CHECK_THAT(message([&] { read_csv_table(short_row); }),
+             Contains("short.csv:3:") && Contains("2 fields") && Contains("truncated"));
   const std::string nan = dir.write("nan.csv", "t,a\n0,nan\n");
-  CHECK_THAT(message([&] { read_csv_table(nan); }), Contains("nan.csv:2:") && Contains("column a") && Contains("finite"));
+  CHECK_THAT(message([&] { read_csv_table(nan); }),
+             Contains("nan.csv:2:") && Contains("column a") && Contains("finite"));
   const std::string noname = dir.write("noname.csv", "t,,b\n");
   CHECK_THAT(message([&] { read_csv_table(noname); }), Contains("noname.csv:1:") && Contains("column 2 has no name"));
   const std::string twice = dir.write("twice.csv", "t,a,a\n");
   CHECK_THAT(message([&] { read_csv_table(twice); }), Contains("twice.csv:1:") && Contains("'a' appears twice"));
   const std::string good = dir.write("good.csv", "t,a\n0,1\n");
-  CHECK_THAT(message([&] { read_csv_table(good, {"zz"}); }), Contains("good.csv") && Contains("no column 'zz'") && Contains("t, a"));
+  CHECK_THAT(message([&] { read_csv_table(good, {"zz"}); }),
+             Contains("good.csv") && Contains("no column 'zz'") && Contains("t, a"));
   CHECK_THAT(message([&] { read_csv_table(good).column("q"); }), Contains("good.csv") && Contains("'q'"));
 }

@@ -3,7 +3,6 @@
 // the response relative to the force, lagging negative), and sweep.csv's dwells carry the force's
 // phase from one dwell to the next.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -125,7 +124,8 @@ TEST_CASE("frf: a sweep of dwells, its peak, and the phase carried across dwells
   REQUIRE(sweeps[0].dwells.size() == 3);
   CHECK(sweeps[0].dwells[0].phase_at_start == 0.0);
   CHECK(sweeps[0].dwells[1].phase_at_start == Approx(std::fmod(2 * M_PI * 10 * 0.5, 2 * M_PI)).margin(1e-12));
-  CHECK(sweeps[0].dwells[2].phase_at_start == Approx(std::fmod(2 * M_PI * (10 * 0.5 + 12.5 * 0.5), 2 * M_PI)).margin(1e-12));
+  CHECK(sweeps[0].dwells[2].phase_at_start ==
+        Approx(std::fmod(2 * M_PI * (10 * 0.5 + 12.5 * 0.5), 2 * M_PI)).margin(1e-12));
   CHECK(sweeps[1].node == 8);
   CHECK(sweeps[1].dwells[1].frequency == 20.0);
 

@@ -3,7 +3,6 @@
 // round-off, for even and odd lengths alike (the Nyquist bin of an even length is the case that
 // a careless weighting gets wrong).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <complex>
 #include <vector>
@@ -16,7 +15,8 @@ namespace {
 
 std::vector<double> cosine(std::size_t n, double cycles, double amplitude, double phase) {
   std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = amplitude * std::cos(2 * M_PI * cycles * static_cast<double>(i) / static_cast<double>(n) + phase);
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = amplitude * std::cos(2 * M_PI * cycles * static_cast<double>(i) / static_cast<double>(n) + phase);
   return x;
 }
 
@@ -34,7 +34,8 @@ TEST_CASE("hilbert: a whole-period cosine has a constant envelope and a linear p
     double worst_env = 0, worst_phase = 0, worst_real = 0;
     for (std::size_t i = 0; i < n; ++i) {
       worst_env = std::max(worst_env, std::abs(a[i] - amplitude));
-      worst_phase = std::max(worst_phase, std::abs(p[i] - p[0] - 2 * M_PI * cycles * static_cast<double>(i) / static_cast<double>(n)));
+      worst_phase = std::max(
+          worst_phase, std::abs(p[i] - p[0] - 2 * M_PI * cycles * static_cast<double>(i) / static_cast<double>(n)));
       worst_real = std::max(worst_real, std::abs(z[i].real() - x[i]));
     }
     CHECK(worst_env < 1e-10 * amplitude);
@@ -42,11 +43,14 @@ TEST_CASE("hilbert: a whole-period cosine has a constant envelope and a linear p
     CHECK(worst_real < 1e-12 * amplitude);
     CHECK(std::remainder(p[0] - phase0, 2 * M_PI) == Approx(0.0).margin(1e-12));
     // The imaginary part is the sine: H[cos] = sin.
-    CHECK(z[n / 3].imag() == Approx(amplitude * std::sin(2 * M_PI * cycles * static_cast<double>(n / 3) / static_cast<double>(n) + phase0)).margin(1e-10));
+    CHECK(z[n / 3].imag() ==
+          Approx(amplitude * std::sin(2 * M_PI * cycles * static_cast<double>(n / 3) / static_cast<double>(n) + phase0))
+              .margin(1e-10));
   }
 }
 
-TEST_CASE("hilbert: DC stays real, the negative frequencies are gone, the Nyquist bin is kept once", "[post][hilbert]") {
+TEST_CASE("hilbert: DC stays real, the negative frequencies are gone, the Nyquist bin is kept once",
+          "[post][hilbert]") {
   // A constant is its own analytic signal.
   const auto z = analytic_signal(std::vector<double>(64, 3.0));
   for (const auto& v : z) CHECK(std::abs(v - std::complex<double>(3.0, 0.0)) < 1e-12);

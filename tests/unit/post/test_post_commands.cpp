@@ -3,7 +3,6 @@
 // test_ringdown_linear_decay.cpp): the printed keys, the files, and exit status 2 with a message
 // naming the option or the file for bad input.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -63,7 +62,8 @@ std::string synthetic_history() {
 TEST_CASE("pdamp frf and ringdown on written files: keys and outputs", "[post][cli]") {
   TempDir dir;
   dir.write("run/history.csv", synthetic_history());
-  dir.write("run/sweep.csv", "step,frequency,t_start,t_end,force_amplitude,node,dof\n0,20,0,1,0.5,9,3\n1,30,1,2,0.5,9,3\n");
+  dir.write("run/sweep.csv",
+            "step,frequency,t_start,t_end,force_amplitude,node,dof\n0,20,0,1,0.5,9,3\n1,30,1,2,0.5,9,3\n");
   const std::string run = (dir.path() / "run").string();
 
   const auto frf = run_pdamp("frf '" + run + "' --plot no", dir.path());
@@ -140,16 +140,16 @@ TEST_CASE("pdamp frf and ringdown: bad arguments and missing files exit 2 naming
 TEST_CASE("pdamp ringdown --signal u --g: amplitudes in dB re 1 g of the mode's acceleration, w^2 |u|", "[post][cli]") {
   TempDir dir;
   dir.write("run/history.csv", synthetic_history());
-  const auto r = run_pdamp("ringdown '" + (dir.path() / "run").string() + "' --node 4 --dof 2 --signal u --g 9.81 --plot no",
-                           dir.path());
+  const auto r = run_pdamp(
+      "ringdown '" + (dir.path() / "run").string() + "' --node 4 --dof 2 --signal u --g 9.81 --plot no", dir.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
   auto k = keys(r.out);
   CHECK_THAT(k["db_reference"], Contains("1 g"));
   const double w = 2 * M_PI * std::stod(k["natural_frequency"]);
   CHECK(w == Approx(2 * M_PI * 25.0).epsilon(1e-4));
-  const pdamp::post::CsvTable table =
-      pdamp::post::read_csv_table((dir.path() / "run" / "damping_vs_amplitude.csv").string(), {"amplitude", "amplitude_db"});
+  const pdamp::post::CsvTable table = pdamp::post::read_csv_table(
+      (dir.path() / "run" / "damping_vs_amplitude.csv").string(), {"amplitude", "amplitude_db"});
   REQUIRE(table.rows() > 10);
   for (std::size_t i = 0; i < table.rows(); ++i)
     CHECK(table.column("amplitude_db")[i] ==

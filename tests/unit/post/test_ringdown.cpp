@@ -2,7 +2,6 @@
 // come back (to far better than the 1 % of verification.md item 11), with an offset, a noise floor,
 // a late release and an acceleration in dB re 1 g; amplitude-dependent damping shows in the windows.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <random>
 #include <vector>
@@ -29,8 +28,9 @@ Decay decay(double zeta, double fn, double duration, double samples_per_period, 
   for (int i = 0; i * h <= duration; ++i) {
     const double t = i * h;
     d.t.push_back(t);
-    d.x.push_back(offset + amplitude * std::exp(-zeta * wn * t) *
-                               (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)) +
+    d.x.push_back(offset +
+                  amplitude * std::exp(-zeta * wn * t) *
+                      (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)) +
                   noise * gauss(random));
   }
   return d;

@@ -1,7 +1,6 @@
 // post/sine_fit.h: a + b cos(w (t - t0)) + c sin(w (t - t0)) is linear in a, b, c, so on noise-free
 // data the fit returns them to round-off, with or without an offset, over whole periods or not.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -38,7 +37,7 @@ TEST_CASE("sine fit: a sub-range, and a time origin far out in a long run", "[po
   const double w = 2 * M_PI * 100.0;
   std::vector<double> t, x;
   for (int i = 0; i < 4000; ++i) {
-    t.push_back(1000.0 + i * 1e-4);                       // late in a run
+    t.push_back(1000.0 + i * 1e-4);                        // late in a run
     x.push_back(0.5 * std::sin(w * (t.back() - 1000.0)));  // = 0.5 cos(. - pi/2)
   }
   const SineFit f = fit_sine(t, x, 1000, 3000, w, 1000.0);

@@ -1,6 +1,5 @@
 // post/uniform_samples.h: history times onto the uniform grid the FFT needs.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 

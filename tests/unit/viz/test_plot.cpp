@@ -1,15 +1,13 @@
 // Line plots (viz/plot.h) on a machine with no display (DISPLAY unset, as in CI): write_plot_png
 // starts its own Xvfb and writes a PNG of the requested size; the PNG is read back with VTK and its
 // pixels inspected. Set PDAMP_PLOT_KEEP=FOLDER to keep the PNGs there and look at them.
-#include <catch2/catch.hpp>
-
 #include <unistd.h>
-
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -160,15 +158,15 @@ double receptance(double f) {
 
 }  // namespace
 
-TEST_CASE("plot: with no display, a PNG of the requested size with axes, text and the series colour",
-          "[plot][viz]") {
+TEST_CASE("plot: with no display, a PNG of the requested size with axes, text and the series colour", "[plot][viz]") {
   Scratch s;
   NoDisplay none;
   PlotSpec spec;
   spec.title = "displacement";
   spec.x_label = "time (s)";
   spec.y_label = "x (mm)";
-  spec.series.push_back(line("x", 1000, [](double t) { return std::sin(2 * kPi * 3 * t) * std::exp(-t); }, 0, 2));
+  spec.series.push_back(line(
+      "x", 1000, [](double t) { return std::sin(2 * kPi * 3 * t) * std::exp(-t); }, 0, 2));
   const fs::path png = s / "one.png";
   const PlotReport r = write_plot_png(spec, png.string());
   std::printf("plot timing: 1000 points with a fresh Xvfb, %.3f s (draw %.3f s)\n", r.seconds, r.draw_seconds);
@@ -205,10 +203,11 @@ TEST_CASE("plot: log-log FRF with up and down sweeps and measured points, with a
   spec.log_x = true;
   spec.log_y = true;
   spec.series.push_back(line("sweep up", 400, receptance, 20, 500));
-  PlotSeries down = line("sweep down", 400, [](double f) { return 0.8 * receptance(f * 1.02); }, 500, 20);
+  PlotSeries down = line(
+      "sweep down", 400, [](double f) { return 0.8 * receptance(f * 1.02); }, 500, 20);
   spec.series.push_back(down);
-  PlotSeries measured = line("measured", 25, [](double f) { return 1.1 * receptance(f); }, 30, 400,
-                             PlotSeries::Style::Points);
+  PlotSeries measured = line(
+      "measured", 25, [](double f) { return 1.1 * receptance(f); }, 30, 400, PlotSeries::Style::Points);
   measured.y[3] = std::numeric_limits<double>::quiet_NaN();  // dropped, not an error
   spec.series.push_back(measured);
   const fs::path png = s / "frf_loglog.png";
@@ -242,8 +241,10 @@ TEST_CASE("plot: log-y amplitude, linear x, explicit ranges, own colours and a d
   spec.x_range = std::array<double, 2>{0.0, 1.0};
   spec.y_range = std::array<double, 2>{1e-5, 2e-3};
   spec.legend = PlotSpec::Corner::TopRight;
-  spec.series.push_back(line("envelope", 2000, [](double t) { return 1e-3 * std::exp(-4 * t) * (1 + 0.05 * std::sin(80 * t)); }, 0, 1));
-  PlotSeries fit = line("fit", 2, [](double t) { return 1e-3 * std::exp(-4 * t); }, 0, 1);
+  spec.series.push_back(line(
+      "envelope", 2000, [](double t) { return 1e-3 * std::exp(-4 * t) * (1 + 0.05 * std::sin(80 * t)); }, 0, 1));
+  PlotSeries fit = line(
+      "fit", 2, [](double t) { return 1e-3 * std::exp(-4 * t); }, 0, 1);
   fit.dashed = true;
   fit.colour = std::array<double, 3>{0.0, 0.0, 0.0};
   spec.series.push_back(fit);
@@ -272,14 +273,15 @@ TEST_CASE("plot: log axes over less than a decade and over twelve decades, and a
   wide.y_label = "power (W)";
   wide.log_x = true;
   wide.log_y = true;
-  wide.series.push_back(line("f^-4", 300, [](double f) { return std::pow(f, -4.0); }, 0.1, 1000));
+  wide.series.push_back(line(
+      "f^-4", 300, [](double f) { return std::pow(f, -4.0); }, 0.1, 1000));
   PlotSpec small = narrow;
   small.title = "small";
   small.log_x = small.log_y = false;
   small.width = 400;
   small.height = 300;
-  small.series.push_back(line("second", 50, [](double f) { return 0.5 * receptance(f); }, 92, 108,
-                              PlotSeries::Style::LineAndPoints));
+  small.series.push_back(line(
+      "second", 50, [](double f) { return 0.5 * receptance(f); }, 92, 108, PlotSeries::Style::LineAndPoints));
   for (const auto& [spec, name] : {std::pair{narrow, "log_narrow.png"}, {wide, "log_wide.png"}, {small, "small.png"}}) {
     INFO(name);
     write_plot_png(spec, (s / name).string());
@@ -351,7 +353,8 @@ TEST_CASE("plot: 1e5-point ring-down in dB with a fitted line is decimated and q
     size_t differ = 0;
     for (size_t i = 0; i < c.pixels.size(); i += 3)
       if (std::abs(c.pixels[i] - d.pixels[i]) + std::abs(c.pixels[i + 1] - d.pixels[i + 1]) +
-              std::abs(c.pixels[i + 2] - d.pixels[i + 2]) > 60)
+              std::abs(c.pixels[i + 2] - d.pixels[i + 2]) >
+          60)
         ++differ;
     const double share = static_cast<double>(differ) / (c.pixels.size() / 3);
     std::printf("plot: decimated and full 1e5-point images differ in %.3f%% of pixels\n", 100 * share);
@@ -386,13 +389,13 @@ TEST_CASE("plot: a many-point scatter is thinned to one point per half pixel", "
   CHECK(c.near(kBlue) > 2000);
 }
 
-TEST_CASE("plot: bad input is an InputError and nothing is written, an unwritable path a RunError",
-          "[plot][viz]") {
+TEST_CASE("plot: bad input is an InputError and nothing is written, an unwritable path a RunError", "[plot][viz]") {
   Scratch s;
   NoDisplay none;
   const std::string png = (s / "bad.png").string();
   PlotSpec ok;
-  ok.series.push_back(line("a", 10, [](double x) { return x + 1; }, 0, 1));
+  ok.series.push_back(line(
+      "a", 10, [](double x) { return x + 1; }, 0, 1));
 
   PlotSpec spec = ok;
   spec.series.clear();

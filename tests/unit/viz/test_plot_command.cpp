@@ -1,14 +1,12 @@
 // `pdamp plot`: columns of CSV files drawn as a PNG with no display (DISPLAY unset, as in CI); bad
 // requests exit 2 and name what is wrong.
-#include <catch2/catch.hpp>
-
 #include <sys/wait.h>
 #include <unistd.h>
-
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -59,9 +57,10 @@ TEST_CASE("plot command: columns of two CSV files, a text column ignored, PNG of
           "[plot][viz]") {
   const fs::path dir = two_tables();
   const fs::path png = dir / "u.png";
-  const Result r = pdamp_plot("'" + (dir / "a" / "table.csv").string() + "' '" + (dir / "b" / "table.csv").string() +
-                                  "' --x t --y u --size 640x400 --legend bottom-left --title decay -o '" + png.string() + "'",
-                              dir);
+  const Result r =
+      pdamp_plot("'" + (dir / "a" / "table.csv").string() + "' '" + (dir / "b" / "table.csv").string() +
+                     "' --x t --y u --size 640x400 --legend bottom-left --title decay -o '" + png.string() + "'",
+                 dir);
   INFO(r.err);
   REQUIRE(r.status == 0);
   vtkNew<vtkPNGReader> reader;
@@ -84,8 +83,7 @@ TEST_CASE("plot command: columns of two CSV files, a text column ignored, PNG of
   fs::remove_all(dir);
 }
 
-TEST_CASE("plot command: a missing column, no -o, a bad legend or a value <= 0 on a log axis exit 2",
-          "[plot][viz]") {
+TEST_CASE("plot command: a missing column, no -o, a bad legend or a value <= 0 on a log axis exit 2", "[plot][viz]") {
   const fs::path dir = two_tables();
   const std::string a = "'" + (dir / "a" / "table.csv").string() + "'";
   const std::string out = " -o '" + (dir / "x.png").string() + "'";
