@@ -30,6 +30,7 @@
 
 #include "core/error.h"
 #include "viz/headless_display.h"
+#include "viz/png_file.h"
 #include "viz/vtk_errors.h"
 
 namespace pdamp::viz {
@@ -345,20 +346,7 @@ void write_png(vtkRenderWindow* window, const std::string& path) {
   grab->ShouldRerenderOff();  // rendered just before (environment.md)
   vtkNew<vtkPNGWriter> png;
   png->SetInputConnection(grab->GetOutputPort());
-  const std::string tmp = path + ".tmp";
-  ErrorCatcher errors(png);
-  png->SetFileName(tmp.c_str());
-  png->Write();
-  std::error_code ec;
-  if (errors.failed()) {
-    fs::remove(tmp, ec);
-    throw RunError("plot: cannot write " + path + ": " + errors.message());
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw RunError("plot: cannot rename " + tmp + " to " + path + ": " + ec.message());
-  }
+  write_png_file(png, path, "plot");
 }
 
 }  // namespace

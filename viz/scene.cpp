@@ -8,10 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
-#include "core/error.h"
-#include "viz/vtk_errors.h"
+#include "viz/png_file.h"
 
 namespace pdamp::viz {
 namespace {
@@ -202,17 +200,7 @@ void Scene::show(vtkPolyData* particles, vtkPolyData* cavity, double time) {
 void Scene::write_png(const std::string& path) {
   window_->Render();
   grab_->Modified();
-  const std::string tmp = path + ".tmp";
-  ErrorCatcher errors(png_);
-  png_->SetFileName(tmp.c_str());
-  png_->Write();
-  std::error_code ec;
-  if (errors.failed()) {
-    std::filesystem::remove(tmp, ec);
-    throw RunError("render: cannot write " + path + ": " + errors.message());
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw RunError("render: cannot rename " + tmp + " to " + path + ": " + ec.message());
+  write_png_file(png_, path, "render");
 }
 
 }  // namespace pdamp::viz

@@ -15,20 +15,14 @@
 namespace pdamp {
 namespace {
 
-// Splits at commas (no quoting: the cells are numbers and plain names) and trims each field.
+// The trimmed fields of one line.
 std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string_view> views;
+  split_csv_line(line, views);
   std::vector<std::string> fields;
-  std::size_t begin = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', begin);
-    fields.push_back(
-        trim(std::string_view(line).substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
-    if (comma == std::string::npos) return fields;
-    begin = comma + 1;
-  }
+  for (const std::string_view v : views) fields.push_back(trim(v));
+  return fields;
 }
-
-bool blank(const std::string& line) { return line.find_first_not_of(" \t") == std::string::npos; }
 
 std::string at(const std::string& path, int line) { return path + ":" + std::to_string(line) + ": "; }
 
@@ -119,8 +113,7 @@ BatchTable read_batch_table(const std::string& path) {
   std::map<std::string, int> folder_lines;
   while (std::getline(in, line)) {
     ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (blank(line)) continue;
+    if (is_blank(line)) continue;
     std::vector<std::string> fields = split_fields(line);
     if (header.empty()) {
       header_line = line_number;

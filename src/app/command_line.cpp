@@ -1,6 +1,9 @@
 #include "app/command_line.h"
 
+#include <cmath>
+
 #include "core/error.h"
+#include "core/text.h"
 
 namespace pdamp {
 namespace {
@@ -54,6 +57,27 @@ bool CommandLine::has_option(const std::string& name) const {
   for (const auto& [n, v] : options)
     if (n == name) return true;
   return false;
+}
+
+int CommandLine::whole_number(const std::string& name) const {
+  const auto v = parse_real(option(name));
+  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || std::abs(*v) > 1e9)
+    throw InputError(name + " " + option(name) + ": expected a whole number");
+  return static_cast<int>(*v);
+}
+
+double CommandLine::real_number(const std::string& name, bool positive) const {
+  const auto v = parse_real(option(name));
+  if (!v || !std::isfinite(*v) || (positive && !(*v > 0.0)))
+    throw InputError(name + " " + option(name) + (positive ? ": expected a number > 0" : ": expected a number"));
+  return *v;
+}
+
+bool CommandLine::yes_no(const std::string& name, bool fallback) const {
+  if (!has_option(name)) return fallback;
+  const std::string v = option(name);
+  if (v != "yes" && v != "no") throw InputError(name + " " + v + ": expected yes or no");
+  return v == "yes";
 }
 
 std::string CommandLine::option(const std::string& name, const std::string& fallback) const {

@@ -18,6 +18,12 @@ struct CommandLine {
   /// Throws InputError naming the first option that `allowed` does not list (a typo must not pass).
   void accept_only(const std::vector<std::string>& allowed) const;
   std::string option(const std::string& name, const std::string& fallback = "") const;
+  /// Option `name` (given) as a whole number; throws InputError "NAME VALUE: expected a whole number".
+  int whole_number(const std::string& name) const;
+  /// Option `name` (given) as a finite real number, > 0 when `positive`; throws InputError.
+  double real_number(const std::string& name, bool positive) const;
+  /// Option `name` as yes (true) or no (false), `fallback` when not given; throws InputError.
+  bool yes_no(const std::string& name, bool fallback) const;
 };
 
 }  // namespace pdamp

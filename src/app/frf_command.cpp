@@ -18,19 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int whole_number_option(const CommandLine& cl, const std::string& name) {
-  const auto v = parse_real(cl.option(name));
-  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || std::abs(*v) > 1e9)
-    throw InputError(name + " " + cl.option(name) + ": expected a whole number");
-  return static_cast<int>(*v);
-}
-
-bool plot_option(const CommandLine& cl) {
-  const std::string v = cl.option("--plot", "yes");
-  if (v != "yes" && v != "no") throw InputError("--plot " + v + ": expected yes or no");
-  return v == "yes";
-}
-
 struct SweepFrf {
   std::string dir;
   post::StepSweep sweep;
@@ -145,13 +132,13 @@ int frf_command(const CommandLine& cl) {
   cl.accept_only({"--node", "--dof", "--measured", "--plot"});
   if (cl.positional.empty() || cl.positional.size() > 2)
     throw InputError("frf: give one or two output folders (pdamp frf OUTDIR [OUTDIR2])");
-  const int node = cl.has_option("--node") ? whole_number_option(cl, "--node") : 0;
-  const int dof = cl.has_option("--dof") ? whole_number_option(cl, "--dof") : 0;
+  const int node = cl.has_option("--node") ? cl.whole_number("--node") : 0;
+  const int dof = cl.has_option("--dof") ? cl.whole_number("--dof") : 0;
   if (cl.has_option("--node") && node <= 0)
     throw InputError("--node " + cl.option("--node") + ": expected a node id > 0");
   if (cl.has_option("--dof") && (dof < 1 || dof > 3))
     throw InputError("--dof " + cl.option("--dof") + ": expected 1, 2 or 3");
-  const bool plot = plot_option(cl);
+  const bool plot = cl.yes_no("--plot", true);
   const std::string measured = cl.option("--measured");
   if (cl.has_option("--measured") && !fs::is_regular_file(measured))
     throw InputError("--measured " + measured + ": no such file");

@@ -21,20 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int whole_number_option(const CommandLine& cl, const std::string& name) {
-  const auto v = parse_real(cl.option(name));
-  if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || std::abs(*v) > 1e9)
-    throw InputError(name + " " + cl.option(name) + ": expected a whole number");
-  return static_cast<int>(*v);
-}
-
-double real_option(const CommandLine& cl, const std::string& name, bool positive) {
-  const auto v = parse_real(cl.option(name));
-  if (!v || !std::isfinite(*v) || (positive && !(*v > 0.0)))
-    throw InputError(name + " " + cl.option(name) + (positive ? ": expected a number > 0" : ": expected a number"));
-  return *v;
-}
-
 void write_ringdown_csv(const std::string& path, const post::RingdownResult& r) {
   std::ostringstream out;
   out << "t,signal,envelope,envelope_db,fit_db,in_fit,phase\n";
@@ -71,23 +57,22 @@ int ringdown_command(const CommandLine& cl) {
   std::string db_reference = signal == "u" ? "1 length unit" : signal == "v" ? "1 length/time" : "1 length/time^2";
   double g = 0.0;
   if (cl.has_option("--g")) {
-    g = real_option(cl, "--g", true);
+    g = cl.real_number("--g", true);
     options.reference = g;
     db_reference = signal == "a" ? "1 g" : "1 g of the mode's acceleration";
   }
-  if (cl.has_option("--t0")) options.start_time = real_option(cl, "--t0", false);
+  if (cl.has_option("--t0")) options.start_time = cl.real_number("--t0", false);
   if (cl.has_option("--trim")) {
-    options.trim_periods = real_option(cl, "--trim", false);
+    options.trim_periods = cl.real_number("--trim", false);
     if (options.trim_periods < 0.0)
       throw InputError("--trim " + cl.option("--trim") + ": expected a number of periods >= 0");
   }
-  if (cl.has_option("--window")) options.window_periods = real_option(cl, "--window", true);
-  const std::string plot = cl.option("--plot", "yes");
-  if (plot != "yes" && plot != "no") throw InputError("--plot " + plot + ": expected yes or no");
-  if (cl.has_option("--node") && whole_number_option(cl, "--node") <= 0)
+  if (cl.has_option("--window")) options.window_periods = cl.real_number("--window", true);
+  const bool plot = cl.yes_no("--plot", true);
+  if (cl.has_option("--node") && cl.whole_number("--node") <= 0)
     throw InputError("--node " + cl.option("--node") + ": expected a node id > 0");
   if (cl.has_option("--dof")) {
-    const int d = whole_number_option(cl, "--dof");
+    const int d = cl.whole_number("--dof");
     if (d < 1 || d > 3) throw InputError("--dof " + cl.option("--dof") + ": expected 1, 2 or 3");
   }
 
@@ -98,13 +83,13 @@ int ringdown_command(const CommandLine& cl) {
                      ": not found: pdamp ringdown needs a run with *DATABASE_HISTORY_NODE and *DATABASE_NODOUT");
   int node = 0;
   if (cl.has_option("--node")) {
-    node = whole_number_option(cl, "--node");
+    node = cl.whole_number("--node");
   } else {
     const std::vector<int> nodes = post::history_nodes(post::read_csv_header(history));
     if (nodes.empty()) throw InputError(history + ": no history node columns (N.ux ...)");
     node = nodes.front();
   }
-  const int dof = cl.has_option("--dof") ? whole_number_option(cl, "--dof") : post::most_moving_dof(history, node);
+  const int dof = cl.has_option("--dof") ? cl.whole_number("--dof") : post::most_moving_dof(history, node);
   const post::HistorySignal h = post::read_history_signal(history, node, dof, signal[0]);
   post::RingdownResult r = post::analyse_ringdown(h.t, h.x, options);
   if (g > 0.0 && signal != "a") {
@@ -148,7 +133,7 @@ int ringdown_command(const CommandLine& cl) {
             << "ringdown_csv: " << ringdown_csv << "\n"
             << "damping_csv: " << damping_csv << "\n";
 
-  if (plot == "yes") {
+  if (plot) {
     viz::PlotSpec envelope_plot;
     envelope_plot.title = "Ring-down of " + h.column + ": zeta = " + format_significant(r.zeta, 4) +
                           ", f = " + format_significant(r.frequency, 5) + " Hz";

@@ -31,18 +31,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The output count of schedule entry `name` in a restart file, or -1 (a fresh run).
-long long resume_count(const RestartData* restart, const std::string& name) {
-  if (!restart) return -1;
-  for (const ScheduleEntryState& e : restart->schedule)
+/// The output count of schedule entry `name` in `entries`, or `missing`.
+long long count_of(const std::vector<ScheduleEntryState>& entries, const std::string& name, long long missing) {
+  for (const ScheduleEntryState& e : entries)
     if (e.name == name) return e.count;
-  return -1;
+  return missing;
 }
 
-long long resume_count_now(const OutputSchedule& schedule, const std::string& name) {
-  for (const ScheduleEntryState& e : schedule.state())
-    if (e.name == name) return e.count;
-  return 0;
+/// The count in a restart file, or -1 (a fresh run).
+long long resume_count(const RestartData* restart, const std::string& name) {
+  return restart ? count_of(restart->schedule, name, -1) : -1;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -121,7 +119,7 @@ RunOutcome run_job(const RunRequest& request) {
       progress.update(solver.time(), solver.steps());
       if (const int signal = stop_requested()) {
         // The step is complete: save it, close what was written, and stop.
-        const long long index = std::max(0LL, resume_count_now(schedule, "restart"));
+        const long long index = count_of(schedule.state(), "restart", 0);
         const std::string path = restart_path(out_dir, index);
         write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
         progress.finish();

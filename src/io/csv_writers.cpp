@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/output_rows.h"
+#include "io/whole_file.h"
 #include "model/model.h"
 #include "solver/explicit_solver.h"
 
@@ -54,9 +55,7 @@ class CsvFile {
     if (!out_.is_open()) return;
     flush();
     out_.close();
-    std::error_code ec;
-    std::filesystem::rename(part_, path_, ec);
-    if (ec) throw RunError("cannot rename " + part_ + " to " + path_ + ": " + ec.message());
+    rename_into_place(part_, path_);
   }
 
  private:

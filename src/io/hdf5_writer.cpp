@@ -5,14 +5,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <numeric>
-#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
 #include "io/hdf5_handle.h"
 #include "io/output_rows.h"
+#include "io/whole_file.h"
 #include "model/model.h"
 #include "solver/explicit_solver.h"
 
@@ -278,9 +277,7 @@ class Hdf5Writer : public OutputWriter {
   void commit(h5::Handle& file) {
     checked(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), "flush", temporary_);
     file.reset();
-    std::error_code ec;
-    std::filesystem::rename(temporary_, path_, ec);
-    if (ec) throw RunError("cannot rename " + temporary_ + " to " + path_ + ": " + ec.message());
+    rename_into_place(temporary_, path_);
   }
 
   /// results.h5.tmp made afresh with its layout and root attributes.

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "io/hdf5_handle.h"
+#include "io/whole_file.h"
 #include "model/model.h"
 #include "solver/explicit_solver.h"
 
@@ -294,9 +295,7 @@ void write_restart(const std::string& path, const RestartData& data) {
     o.text("schedule_names", names);  // one per line, in schedule order
     o.close();
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw RunError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  rename_into_place(tmp, path);
 }
 
 RestartData read_restart(const std::string& path) {

@@ -15,6 +15,10 @@ void write_whole_file(const std::string& path, const std::string& text) {
     out.flush();
     if (!out) throw RunError("cannot write " + temporary + " (disk full?)");
   }
+  rename_into_place(temporary, path);
+}
+
+void rename_into_place(const std::string& temporary, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
   if (ec) throw RunError("cannot rename " + temporary + " to " + path + ": " + ec.message());

@@ -8,4 +8,8 @@ namespace pdamp {
 /// Writes `text` to `path` that way. Throws RunError naming the file when it cannot.
 void write_whole_file(const std::string& path, const std::string& text);
 
+/// Renames the finished `temporary` over `path`; throws RunError naming both when it cannot (the
+/// temporary is left as it is: it may be the only copy).
+void rename_into_place(const std::string& temporary, const std::string& path);
+
 }  // namespace pdamp

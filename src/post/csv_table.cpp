@@ -11,25 +11,6 @@
 namespace pdamp::post {
 namespace {
 
-// Splits a line at commas (no quoting: pdamp's files hold numbers and plain names).
-void split(const std::string& line, std::vector<std::string_view>& fields) {
-  fields.clear();
-  std::size_t begin = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', begin);
-    fields.emplace_back(line.data() + begin, (comma == std::string::npos ? line.size() : comma) - begin);
-    if (comma == std::string::npos) return;
-    begin = comma + 1;
-  }
-}
-
-// Lines may end in CRLF (a file saved on Windows, e.g. measured data).
-void strip_cr(std::string& line) {
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-}
-
-bool blank(const std::string& line) { return line.find_first_not_of(" \t") == std::string::npos; }
-
 std::string list_names(const std::vector<std::string>& names) {
   std::string text;
   const std::size_t shown = std::min<std::size_t>(names.size(), 12);
@@ -78,10 +59,9 @@ std::vector<std::string> read_csv_header(const std::string& path) {
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    strip_cr(line);
-    if (blank(line)) continue;
+    if (is_blank(line)) continue;
     std::vector<std::string_view> fields;
-    split(line, fields);
+    split_csv_line(line, fields);
     std::vector<std::string> names;
     std::set<std::string> seen;
     for (std::size_t k = 0; k < fields.size(); ++k) {
@@ -118,13 +98,12 @@ CsvTable read_csv_table(const std::string& path, const std::vector<std::string>&
   bool header_seen = false;
   while (std::getline(in, line)) {
     ++line_number;
-    strip_cr(line);
-    if (blank(line)) continue;
+    if (is_blank(line)) continue;
     if (!header_seen) {
       header_seen = true;  // read_csv_header has checked it
       continue;
     }
-    split(line, fields);
+    split_csv_line(line, fields);
     const SourceLocation where{path, line_number};
     if (fields.size() != table.names.size())
       throw InputError(where, "", "",
