@@ -1,41 +1,50 @@
-# One library per stage of the data's journey; dependencies point one way:
-# core <- deck/model <- solver <- app. (The deck's keyword handlers build model entities.)
+# One library per folder, linked only to the folders below it (architecture.md):
+#
+#   core <- model <- deck            (the reader builds a model; the model knows nothing of text)
+#   core <- state                    (the run's state arrays, each with one field list)
+#   model, state <- contact <- solver <- io      post (on core)      viz (on core)      app on top
+#
+# Each library sees the headers of its own folder and of the libraries it links, and no others:
+# its include root holds a link to its folder alone, so an upward #include fails to compile.
 # Sources are globbed per folder so that adding a concept's .cpp needs no edit here.
-file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-file(GLOB deck_sources CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/deck/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/deck/keywords/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
+function(pdamp_folder_library name folder)
+  cmake_parse_arguments(ARG "" "" "LINK;PRIVATE_LINK" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  set(root ${PROJECT_BINARY_DIR}/include_roots/${folder})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${root})
+    target_link_libraries(${name} PUBLIC ${ARG_LINK} PRIVATE pdamp_warnings ${ARG_PRIVATE_LINK})
+  else()  # headers only
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${root})
+    target_link_libraries(${name} INTERFACE ${ARG_LINK})
+  endif()
+endfunction()
 
-add_library(pdamp_core STATIC ${core_sources})
-target_include_directories(pdamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pdamp_core PUBLIC Eigen3::Eigen PRIVATE pdamp_warnings)
-
-add_library(pdamp_deck STATIC ${deck_sources})
-target_link_libraries(pdamp_deck PUBLIC pdamp_core PRIVATE pdamp_warnings)
-
-file(GLOB solver_sources CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/contact/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/contact/laws/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp)
-add_library(pdamp_solver STATIC ${solver_sources})
-target_link_libraries(pdamp_solver PUBLIC pdamp_deck PRIVATE pdamp_warnings)
-
-# The writers see the solver through read-only views; VTK stays private to them.
-file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
-add_library(pdamp_io STATIC ${io_sources})
-target_link_libraries(pdamp_io PUBLIC pdamp_solver
-                      PRIVATE pdamp_warnings VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5)
-
+pdamp_folder_library(pdamp_core core LINK Eigen3::Eigen)
+pdamp_folder_library(pdamp_model model LINK pdamp_core)
+pdamp_folder_library(pdamp_deck deck LINK pdamp_model)
+pdamp_folder_library(pdamp_state state LINK pdamp_core)
+pdamp_folder_library(pdamp_contact contact LINK pdamp_model pdamp_state)
+pdamp_folder_library(pdamp_solver solver LINK pdamp_contact)
+# The writers see the run through a read-only view (solver/run_view.h); VTK and HDF5 stay private to them.
+pdamp_folder_library(pdamp_io io LINK pdamp_solver
+                     PRIVATE_LINK VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5)
 # Post-processing of a run's outputs (FRF, ring-down): signals in, damping numbers out.
-file(GLOB post_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/post/*.cpp)
-add_library(pdamp_post STATIC ${post_sources})
-target_link_libraries(pdamp_post PUBLIC pdamp_core PRIVATE pdamp_warnings)
+pdamp_folder_library(pdamp_post post LINK pdamp_core)
+
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(pdamp ${app_sources})
+set(app_root ${PROJECT_BINARY_DIR}/include_roots/app)
+file(MAKE_DIRECTORY ${app_root})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/app ${app_root}/app SYMBOLIC)
+target_include_directories(pdamp PRIVATE ${app_root})
 target_compile_definitions(pdamp PRIVATE PDAMP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pdamp PRIVATE pdamp_io pdamp_post pdamp_viz pdamp_warnings Threads::Threads)
+target_link_libraries(pdamp PRIVATE pdamp_deck pdamp_io pdamp_post pdamp_viz pdamp_warnings Threads::Threads)
 # `pdamp batch` shares its rows among MPI ranks when built with MPI.
 if(PDAMP_MPI AND MPI_CXX_FOUND)
   target_link_libraries(pdamp PRIVATE MPI::MPI_CXX)

@@ -2,12 +2,13 @@
 # TEST_CASE on its own (catch_discover_tests). unit/viz/ is the exception: see render_tests below.
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp)
 list(FILTER test_sources EXCLUDE REGEX "/unit/viz/")
 add_executable(unit_tests ${test_sources})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # VTK's XML reader reads the frames back, the HDF5 C API results.h5 (tests/unit/io).
-target_link_libraries(unit_tests PRIVATE pdamp_io pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
+target_link_libraries(unit_tests PRIVATE pdamp_deck pdamp_io pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(unit_tests PRIVATE
   PDAMP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,7 +2,11 @@
 # Only this library sees VTK's rendering modules; its public header has no VTK in it.
 file(GLOB viz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pdamp_viz STATIC ${viz_sources})
-target_include_directories(pdamp_viz PUBLIC ${PROJECT_SOURCE_DIR})
+# Its include root links viz/ alone (src/CMakeLists.txt explains why).
+set(viz_root ${PROJECT_BINARY_DIR}/include_roots/viz)
+file(MAKE_DIRECTORY ${viz_root})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${viz_root}/viz SYMBOLIC)
+target_include_directories(pdamp_viz PUBLIC ${viz_root})
 target_link_libraries(pdamp_viz PUBLIC pdamp_core
   PRIVATE pdamp_warnings X11::X11
           VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOXMLParser VTK::IOImage

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "deck/deck_reader.h"
+#include "contact/contact_laws.h"
 #include "model/model_summary.h"
 #include "viz/render.h"
 
@@ -66,7 +67,8 @@ int check(const CommandLine& cl) {
   DeckOptions options;
   options.overrides = cl.overrides;
   const Model model = read_deck(cl.positional[0], options);
-  write_model_summary(model, std::cout);
+  const ContactLaws laws = select_contact_laws(model);  // validates what each law needs
+  write_model_summary(model, laws.summary, std::cout);
   std::cout << "Deck OK\n";
   return 0;
 }

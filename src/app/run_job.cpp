@@ -84,9 +84,11 @@ RunOutcome run_job(const RunRequest& request) {
              std::to_string(solver.steps()) + ")");
   }
   std::ostringstream summary;
-  write_model_summary(model, summary);
+  write_model_summary(model, solver.laws().summary, summary);
   log.section("Model", summary.str());
-  log.line("Contact laws: " + solver.law_description());
+  std::string slots;
+  for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
+  log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
   log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
   log.line("Neighbour skin: " + format_real(solver.skin()) + "; threads: 1 (the solver runs serially)");
   write_sweep_table(model, out_dir + "/sweep.csv");
@@ -112,10 +114,16 @@ RunOutcome run_job(const RunRequest& request) {
       request.terminal);
   const auto wall_start = std::chrono::steady_clock::now();
   try {
-    if (!restart) schedule.write_due(solver);
+    // The outputs between steps are the step's last phase in the log's performance table.
+    auto write_outputs = [&] {
+      solver.timer().start();
+      schedule.write_due(solver);
+      solver.timer().mark(Phase::Outputs);
+    };
+    if (!restart) write_outputs();
     while (!solver.finished()) {
       solver.step();
-      schedule.write_due(solver);
+      write_outputs();
       progress.update(solver.time(), solver.steps());
       if (const int signal = stop_requested()) {
         // The step is complete: save it, close what was written, and stop.

@@ -7,7 +7,21 @@
 
 namespace pdamp {
 
-struct ContactStoreState;
+/// Contact history store: the slot array, the LIFO free list and the number of active slots.
+struct ContactStoreState {
+  int stride = 1;
+  long long active = 0;
+  std::vector<double> data;
+  std::vector<int> free;
+
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("stride", s.stride);
+    visit("active", s.active);
+    visit("data", s.data);
+    visit("free", s.free);
+  }
+};
 
 class ContactStore {
  public:

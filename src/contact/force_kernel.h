@@ -4,9 +4,10 @@
 // evaluates the laws, applies forces and torques to both sides, and integrates the work the contact
 // absorbs with the trapezoidal rule that matches velocity Verlet, so the energy ledger balances.
 //
-// History slot layout: [0..2] normal force on i at the last step, [3..5] tangential force on i,
-// [6] elastic energy of the normal law, [7] of the tangential law, then the laws' own history.
+// History slot layout (HistorySlot): the normal and tangential force on i at the last step, the
+// elastic energy each law holds, then the laws' own history (kHistory doubles each).
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "contact/contact_store.h"
@@ -14,11 +15,26 @@
 #include "contact/laws/material_pair.h"
 #include "contact/neighbor_lists.h"
 #include "contact/walls.h"
-#include "solver/particle_state.h"
+#include "state/particle_state.h"
 
 namespace pdamp {
 
-constexpr int kWorkSlots = 8;
+/// The kernel's own slots in every contact's history.
+struct HistorySlot {
+  static constexpr int kNormalForce = 0;      ///< [0..2] normal force on i at the last step
+  static constexpr int kTangentialForce = 3;  ///< [3..5] tangential force on i at the last step
+  static constexpr int kNormalEnergy = 6;     ///< elastic energy the normal law holds
+  static constexpr int kTangentialEnergy = 7; ///< elastic energy the tangential law holds
+  static constexpr int kCount = 8;            ///< the laws' history starts here
+};
+constexpr int kWorkSlots = HistorySlot::kCount;
+
+/// Names of the kernel's slots, in order.
+inline std::vector<std::string> kernel_slot_names() {
+  return {"normal force x",  "normal force y",     "normal force z",
+          "tangential force x", "tangential force y", "tangential force z",
+          "normal stored energy", "tangential stored energy"};
+}
 
 /// Work absorbed by contacts so far, by mechanism (energy).
 struct ContactWork {
@@ -65,11 +81,11 @@ struct ForceKernel {
     Vec3 normal, tangential;
   };
   [[gnu::always_inline]] static ContactForce evaluate_laws(ContactInput& c, const MaterialPair& mp, double* h) {
-    double elastic = 0.0, stored_t = 0.0;
-    const double fn = Normal::force(c, mp, h + kWorkSlots, elastic);
+    double stored_n = 0.0, stored_t = 0.0;
+    const double fn = Normal::force(c, mp, h + kWorkSlots, stored_n);
     const Vec3 ft = Tangential::force(c, mp, fn, h + kWorkSlots + Normal::kHistory, stored_t);
-    h[6] = 0.4 * elastic * c.overlap;  // Hertz: U = 8/15 E* sqrt(R) d^(5/2) = 2/5 F d
-    h[7] = stored_t;
+    h[HistorySlot::kNormalEnergy] = stored_n;
+    h[HistorySlot::kTangentialEnergy] = stored_t;
     return {-fn * c.normal, ft};
   }
 

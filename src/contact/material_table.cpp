@@ -1,6 +1,4 @@
-#include "solver/material_table.h"
-
-#include "contact/laws/restitution_damping.h"
+#include "contact/material_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +48,7 @@ int MaterialTable::index_of(int material_id) const {
 }
 
 MaterialPair combine_materials(const Material& a, const Material& b, double friction, const ContactSettings& contact,
-                               double dt) {
+                               const ContactLaws& laws, double dt) {
   const Side sa = side_of(a), sb = side_of(b);
   MaterialPair p;
   p.e0_star = series(sa.instantaneous, sb.instantaneous);
@@ -59,10 +57,6 @@ MaterialPair combine_materials(const Material& a, const Material& b, double fric
   const double shear = sa.shear_compliance + sb.shear_compliance;
   p.g_star = shear > 0.0 ? 1.0 / shear : kInfinite;
   p.friction = friction;
-  p.viscous_friction = contact.viscous_friction;
-  // Calibrated for the clamped law, so that COR comes back as asked (docs/theory.md).
-  if (contact.normal == NormalModel::HertzRestitution) p.damping_beta = clamped_damping_beta(contact.restitution);
-  p.tangential_damping_ratio = std::isfinite(p.g_star) && p.e_star > 0 ? std::sqrt(4.0 * p.g_star / p.e_star) : 0.0;
   // Effective relaxation time: exact when one side is elastic (or rigid) or both sides are the same
   // material; for two different viscoelastic materials a weighted mean (docs/theory.md).
   if (sa.tau > 0.0 && sb.tau > 0.0) {
@@ -76,17 +70,12 @@ MaterialPair combine_materials(const Material& a, const Material& b, double fric
   } else if (sb.tau > 0.0) {
     p.tau = relaxation_against(sb, sa.instantaneous);
   }
-  if (p.tau > 0.0) {
-    p.decay = std::exp(-dt / p.tau);
-    p.ramp = p.tau / dt * -std::expm1(-dt / p.tau);
-  } else {
-    p.decay = 0.0;
-    p.ramp = 1.0;
-  }
+  laws.resolve_normal(p, contact, dt);
+  laws.resolve_tangential(p, contact, dt);
   return p;
 }
 
-MaterialTable build_material_table(const Model& model, double dt) {
+MaterialTable build_material_table(const Model& model, const ContactLaws& laws, double dt) {
   MaterialTable t;
   for (const Material& m : model.materials) t.ids.push_back(m.id);
   const size_t n = t.ids.size();
@@ -98,8 +87,8 @@ MaterialTable build_material_table(const Model& model, double dt) {
       const Material& b = model.materials[j];
       // Rigid-rigid pairs never touch; skip them rather than divide by nothing.
       if (a.kind == MaterialKind::Rigid && b.kind == MaterialKind::Rigid) continue;
-      t.particle_particle[i * n + j] = combine_materials(a, b, model.contact.friction, model.contact, dt);
-      t.particle_wall[i * n + j] = combine_materials(a, b, model.contact.wall_friction, model.contact, dt);
+      t.particle_particle[i * n + j] = combine_materials(a, b, model.contact.friction, model.contact, laws, dt);
+      t.particle_wall[i * n + j] = combine_materials(a, b, model.contact.wall_friction, model.contact, laws, dt);
     }
   return t;
 }

@@ -9,11 +9,9 @@
 #include "contact/contact_store.h"
 #include "contact/walls.h"
 #include "core/vec3.h"
-#include "solver/particle_state.h"
+#include "state/particle_state.h"
 
 namespace pdamp {
-
-struct NeighborListsState;
 
 struct PairEntry {
   int i = 0, j = 0;   ///< particle indices; node_id[i] < node_id[j], whatever the particle order
@@ -26,6 +24,22 @@ struct WallEntry {
   int wall = 0;       ///< wall primitive index
   int slot = -1;
   int i_node = 0;
+};
+
+/// Neighbour lists with their history slots, the walls' build offsets and the build count.
+struct NeighborListsState {
+  std::vector<PairEntry> pairs;
+  std::vector<WallEntry> walls;
+  std::vector<Vec3> offset_at_build;
+  long long builds = 0;
+
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("pairs", s.pairs);
+    visit("walls", s.walls);
+    visit("offset_at_build", s.offset_at_build);
+    visit("builds", s.builds);
+  }
 };
 
 class NeighborLists {

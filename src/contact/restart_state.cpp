@@ -1,9 +1,8 @@
-// Restart support of the contact side: ContactStore and NeighborLists state (solver/solver_state.h).
+// Restart support of the contact side: ContactStore and NeighborLists state (their state structs sit beside them).
 #include "contact/contact_store.h"
 #include "contact/neighbor_lists.h"
 
 #include "core/error.h"
-#include "solver/solver_state.h"
 
 namespace pdamp {
 

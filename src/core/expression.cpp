@@ -1,4 +1,4 @@
-#include "deck/expression.h"
+#include "core/expression.h"
 
 #include <cctype>
 #include <cmath>

@@ -7,6 +7,7 @@
 #include "core/source_location.h"
 #include "deck/card_schema.h"
 #include "deck/keyword_block.h"
+#include "model/deck_notes.h"
 
 namespace pdamp {
 
@@ -40,14 +41,6 @@ class ParsedCard {
   const CardSpec* spec_;
   SourceLocation where_;
   std::vector<FieldValue> values_;
-};
-
-/// A field that the deck filled but pdamp ignores (for the log's note).
-struct IgnoredField {
-  std::string keyword;
-  std::string field;
-  std::string value;
-  SourceLocation where;
 };
 
 class ParsedBlock {

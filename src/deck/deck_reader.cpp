@@ -7,7 +7,7 @@
 #include "deck/card_parser.h"
 #include "deck/keyword_table.h"
 #include "deck/parameters.h"
-#include "model/model_builder.h"
+#include "deck/model_builder.h"
 
 namespace pdamp {
 namespace {

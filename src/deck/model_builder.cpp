@@ -1,4 +1,4 @@
-#include "model/model_builder.h"
+#include "deck/model_builder.h"
 
 #include "core/error.h"
 #include "model/model_validation.h"

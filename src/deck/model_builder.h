@@ -5,6 +5,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "deck/card_parser.h"
 #include "model/model.h"
 
 namespace pdamp {

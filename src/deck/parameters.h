@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "core/source_location.h"
-#include "deck/expression.h"
+#include "core/expression.h"
+#include "model/deck_notes.h"
 
 namespace pdamp {
 
@@ -20,15 +21,6 @@ struct ParameterDefinition {
   std::string keyword;     // PARAMETER or PARAMETER_EXPRESSION, for messages
   std::string field;       // the field that holds the value
   std::string name_field;  // the field that holds the type and name
-  SourceLocation where;
-};
-
-/// A parameter's final value, as the model keeps it (for the log and for curve functions).
-struct ParameterValue {
-  std::string name;
-  char type = 'R';
-  double value = 0.0;
-  bool from_command_line = false;  // set by -D
   SourceLocation where;
 };
 

@@ -8,7 +8,7 @@
 #include "io/output_rows.h"
 #include "io/whole_file.h"
 #include "model/model.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 namespace {
@@ -81,7 +81,7 @@ class HistoryWriter : public OutputWriter {
     if (!file_.resumed()) write_header(file_.out(), history_column_names(columns_));
   }
   double interval() const override { return model_.outputs.history_interval; }
-  void write(const ExplicitSolver& run) override {
+  void write(const RunView& run) override {
     history_row(run, columns_, row_);
     write_row(file_.out(), row_);
   }
@@ -102,7 +102,7 @@ class EnergyWriter : public OutputWriter {
     if (!file_.resumed()) write_header(file_.out(), energy_column_names());
   }
   double interval() const override { return model_.outputs.energy_interval; }
-  void write(const ExplicitSolver& run) override {
+  void write(const RunView& run) override {
     energy_row(run, row_);
     write_row(file_.out(), row_);
   }

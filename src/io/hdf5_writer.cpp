@@ -13,7 +13,7 @@
 #include "io/output_rows.h"
 #include "io/whole_file.h"
 #include "model/model.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 namespace {
@@ -220,7 +220,7 @@ class Hdf5Writer : public OutputWriter {
 
   double interval() const override { return model_.outputs.hdf5_interval; }
 
-  void write(const ExplicitSolver& run) override {
+  void write(const RunView& run) override {
     history_row(run, columns_, row_);
     pending_history_.push_back(row_);
     energy_row(run, row_);
@@ -337,7 +337,7 @@ class Hdf5Writer : public OutputWriter {
     pending_frames_.clear();
   }
 
-  FrameData frame(const ExplicitSolver& run) {
+  FrameData frame(const RunView& run) {
     const ParticleState& p = run.particles();
     const size_t n = p.size();
     frame_order(p, order_);

@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "model/model.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 
@@ -36,7 +36,7 @@ std::vector<ColumnName> history_column_names(const std::vector<HistoryColumn>& c
   return names;
 }
 
-void history_row(const ExplicitSolver& run, const std::vector<HistoryColumn>& columns, std::vector<double>& row) {
+void history_row(const RunView& run, const std::vector<HistoryColumn>& columns, std::vector<double>& row) {
   row.clear();
   row.push_back(run.time());
   const Structure& s = run.structure();
@@ -80,7 +80,7 @@ const std::vector<ColumnName>& energy_column_names() {
   return names;
 }
 
-void energy_row(const ExplicitSolver& run, std::vector<double>& row) {
+void energy_row(const RunView& run, std::vector<double>& row) {
   const EnergyLedger e = run.energy();
   row = {run.time(),  e.ke_particles,  e.ke_structure, e.pe_springs,    e.pe_contact,    e.pe_body,    e.w_external,
          e.e_dashpot, e.e_pp_normal,   e.e_pp_friction, e.e_pw_normal,  e.e_pw_friction, e.balance()};

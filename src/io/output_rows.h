@@ -7,7 +7,7 @@
 namespace pdamp {
 
 class Model;
-class ExplicitSolver;
+class RunView;
 struct ParticleState;
 
 /// One history node's block of columns.
@@ -30,7 +30,7 @@ struct ColumnName {
 /// `t`, then per node N: N.ux N.uy N.uz N.vx N.vy N.vz N.ax N.ay N.az [N.rx N.ry N.rz].
 std::vector<ColumnName> history_column_names(const std::vector<HistoryColumn>& columns);
 /// The values of those columns now, `t` first.
-void history_row(const ExplicitSolver& run, const std::vector<HistoryColumn>& columns, std::vector<double>& row);
+void history_row(const RunView& run, const std::vector<HistoryColumn>& columns, std::vector<double>& row);
 
 /// The frames' particle order, ascending node id, so that entry k is the same particle in every
 /// frame whatever the solver's (spatially sorted) order. Shared by the VTK and HDF5 frames.
@@ -39,6 +39,6 @@ void frame_order(const ParticleState& particles, std::vector<size_t>& order);
 /// `t, ke_particles, ..., e_balance` (deck.md section 4).
 const std::vector<ColumnName>& energy_column_names();
 /// The values of those columns now, `t` first.
-void energy_row(const ExplicitSolver& run, std::vector<double>& row);
+void energy_row(const RunView& run, std::vector<double>& row);
 
 }  // namespace pdamp

@@ -1,7 +1,7 @@
 #include "io/output_writer.h"
 
 #include "core/error.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 
@@ -9,7 +9,7 @@ void OutputSchedule::add(std::unique_ptr<OutputWriter> writer, std::string name)
   entries_.push_back({std::move(writer), std::move(name), 0, -1.0});
 }
 
-void OutputSchedule::write_due(const ExplicitSolver& run) {
+void OutputSchedule::write_due(const RunView& run) {
   // Writers that record the schedule go last; an entry's count and time are updated before its
   // writer runs, so that what the restart writer records is the state after this step's outputs.
   for (int pass = 0; pass < 2; ++pass)
@@ -28,7 +28,7 @@ void OutputSchedule::write_due(const ExplicitSolver& run) {
     }
 }
 
-void OutputSchedule::finish(const ExplicitSolver& run) {
+void OutputSchedule::finish(const RunView& run) {
   for (int pass = 0; pass < 2; ++pass)
     for (Entry& e : entries_)
       if (e.writer->records_schedule() == (pass == 1) && e.last_time < run.time()) {

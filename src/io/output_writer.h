@@ -7,7 +7,7 @@
 
 namespace pdamp {
 
-class ExplicitSolver;
+class RunView;
 
 /// How a run ended: results.h5 records it, and the CSVs take their final names on every one.
 enum class RunEnd { Finished, Failed, Interrupted };
@@ -17,7 +17,7 @@ class OutputWriter {
   virtual ~OutputWriter() = default;
   /// Simulated time between writes (> 0).
   virtual double interval() const = 0;
-  virtual void write(const ExplicitSolver& run) = 0;
+  virtual void write(const RunView& run) = 0;
   /// Flushes to disk (called at the end, and when a run fails, so nothing written is lost).
   virtual void flush() = 0;
   /// The run is over (however it ended): flush and put the files in their final form.
@@ -40,9 +40,9 @@ class OutputSchedule {
  public:
   /// `name` identifies the entry in a restart file ("history", "energy", "vtk", "restart", ...).
   void add(std::unique_ptr<OutputWriter> writer, std::string name = "");
-  void write_due(const ExplicitSolver& run);
+  void write_due(const RunView& run);
   /// Writes every writer whose last output is older than now (the final state), then flushes.
-  void finish(const ExplicitSolver& run);
+  void finish(const RunView& run);
   void flush();
   /// Closes every writer (OutputWriter::close); called once, on every way a run ends.
   void close(RunEnd end);

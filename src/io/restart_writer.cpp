@@ -11,7 +11,7 @@
 #include "io/hdf5_handle.h"
 #include "io/whole_file.h"
 #include "model/model.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 namespace {
@@ -77,6 +77,32 @@ class Out {
     if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) fail("(flush)");
   }
 
+  // One dataset per state field (the field lists of solver/solver_state.h), by the field's type.
+  void field(const std::string& name, const std::vector<Vec3>& v) { vecs(name, v); }
+  void field(const std::string& name, const std::vector<double>& v) { doubles(name, v); }
+  void field(const std::string& name, const std::vector<int>& v) { ints(name, v); }
+  void field(const std::string& name, double v) { scalar(name, v); }
+  void field(const std::string& name, long long v) { integer(name, v); }
+  void field(const std::string& name, int v) { integer(name, v); }
+  void field(const std::string& name, const ContactWork& w) {
+    doubles(name, {w.pp_normal, w.pp_tangential, w.pw_normal, w.pw_tangential});
+  }
+  void field(const std::string& name, const std::vector<PairEntry>& list) {
+    std::vector<long long> flat;
+    for (const PairEntry& e : list) flat.insert(flat.end(), {e.i, e.j, e.slot, e.i_node, e.j_node});
+    ints(name, flat, 5);  // i, j, slot, i_node, j_node
+  }
+  void field(const std::string& name, const std::vector<WallEntry>& list) {
+    std::vector<long long> flat;
+    for (const WallEntry& e : list) flat.insert(flat.end(), {e.i, e.wall, e.slot, e.i_node});
+    ints(name, flat, 4);  // i, wall, slot, i_node
+  }
+  /// Every field of `state` under `group/`.
+  template <class State>
+  void state(const std::string& group, const State& state) {
+    State::fields(state, [&](const char* name, const auto& value) { field(group + "/" + name, value); });
+  }
+
  private:
   [[noreturn]] void fail(const std::string& what) const { throw RunError("writing " + path_ + " failed at " + what); }
   std::string path_;
@@ -130,6 +156,43 @@ class In {
     for (size_t k = 0; k < v.size(); ++k) v[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
     return v;
   }
+  // One dataset per state field, read back by the field's type.
+  void field(const std::string& name, std::vector<Vec3>& v) const { v = vecs(name); }
+  void field(const std::string& name, std::vector<double>& v) const { v = doubles(name); }
+  void field(const std::string& name, std::vector<int>& v) const { ints_into(name, v); }
+  void field(const std::string& name, double& v) const { v = scalar(name); }
+  void field(const std::string& name, long long& v) const { v = integer(name); }
+  void field(const std::string& name, int& v) const { v = static_cast<int>(integer(name)); }
+  void field(const std::string& name, ContactWork& w) const {
+    const std::vector<double> v = doubles(name);
+    if (v.size() != 4) fail(name + " is not 4 values");
+    w.pp_normal = v[0], w.pp_tangential = v[1], w.pw_normal = v[2], w.pw_tangential = v[3];
+  }
+  void field(const std::string& name, std::vector<PairEntry>& list) const {
+    const std::vector<long long> v = ints(name, 5);
+    list.clear();
+    for (size_t k = 0; k + 5 <= v.size(); k += 5) {
+      PairEntry e;
+      e.i = static_cast<int>(v[k]), e.j = static_cast<int>(v[k + 1]), e.slot = static_cast<int>(v[k + 2]);
+      e.i_node = static_cast<int>(v[k + 3]), e.j_node = static_cast<int>(v[k + 4]);
+      list.push_back(e);
+    }
+  }
+  void field(const std::string& name, std::vector<WallEntry>& list) const {
+    const std::vector<long long> v = ints(name, 4);
+    list.clear();
+    for (size_t k = 0; k + 4 <= v.size(); k += 4) {
+      WallEntry e;
+      e.i = static_cast<int>(v[k]), e.wall = static_cast<int>(v[k + 1]), e.slot = static_cast<int>(v[k + 2]);
+      e.i_node = static_cast<int>(v[k + 3]);
+      list.push_back(e);
+    }
+  }
+  template <class State>
+  void state(const std::string& group, State& state) const {
+    State::fields(state, [&](const char* name, auto& value) { field(group + "/" + name, value); });
+  }
+
   std::string text(const std::string& name) const {
     h5::Handle attr(H5Aopen(file_.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
     if (!attr.valid()) fail("attribute " + name + " is missing");
@@ -163,7 +226,7 @@ class RestartWriter : public OutputWriter {
       : model_(model), out_dir_(std::move(out_dir)), schedule_(schedule), fingerprint_(std::move(fingerprint)),
         next_(first_index) {}
   double interval() const override { return model_.outputs.restart_interval; }
-  void write(const ExplicitSolver& run) override {
+  void write(const RunView& run) override {
     write_restart(restart_path(out_dir_, next_++), {fingerprint_, run.save_state(), schedule_.state()});
   }
   void flush() override {}  // each file is complete when written
@@ -227,60 +290,12 @@ void write_restart(const std::string& path, const RestartData& data) {
     o.text("format", kFormat);
     o.text("fingerprint", data.fingerprint);
     o.integer("version", kVersion);
-    o.scalar("solver/time", s.time);
-    o.integer("solver/steps", s.steps);
-    o.scalar("solver/dt", s.dt);
-    o.doubles("solver/work", {s.work.pp_normal, s.work.pp_tangential, s.work.pw_normal, s.work.pw_tangential});
-    o.scalar("solver/particle_external", s.particle_external);
-    o.scalar("solver/initial_stored", s.initial_stored);
-    o.vecs("solver/cavity_offset", s.cavity_offset);
-    o.vecs("solver/cavity_velocity", s.cavity_velocity);
-    o.vecs("solver/cavity_force", s.cavity_force);
-    o.vecs("solver/reaction", s.reaction);
-
-    const ParticleState& p = s.particles;
-    o.ints("particles/node_id", p.node_id);
-    o.vecs("particles/x", p.x);
-    o.vecs("particles/v", p.v);
-    o.vecs("particles/omega", p.omega);
-    o.vecs("particles/force", p.force);
-    o.vecs("particles/torque", p.torque);
-    o.vecs("particles/x_at_build", p.x_at_build);
-    o.doubles("particles/radius", p.radius);
-    o.doubles("particles/mass", p.mass);
-    o.doubles("particles/inv_mass", p.inv_mass);
-    o.doubles("particles/inv_inertia", p.inv_inertia);
-    o.ints("particles/material", p.material);
-    o.ints("particles/cavity", p.cavity);
-    o.doubles("particles/body_potential0", p.body_potential0);
-    o.vecs("particles/applied", p.applied);
-
-    const StructureState& st = s.structure;
-    o.vecs("structure/u", st.u);
-    o.vecs("structure/v", st.v);
-    o.vecs("structure/v_half", st.v_half);
-    o.vecs("structure/accel", st.accel);
-    o.vecs("structure/force", st.force);
-    o.vecs("structure/reaction", st.reaction);
-    o.vecs("structure/constraint", st.constraint);
-    o.vecs("structure/last_external", st.last_external);
-    o.vecs("structure/last_constraint", st.last_constraint);
-    o.vecs("structure/last_dashpot", st.last_dashpot);
-    o.scalar("structure/dashpot", st.dashpot);
-    o.scalar("structure/external", st.external);
-
-    std::vector<long long> pairs, walls;
-    for (const PairEntry& e : s.lists.pairs) pairs.insert(pairs.end(), {e.i, e.j, e.slot, e.i_node, e.j_node});
-    for (const WallEntry& e : s.lists.walls) walls.insert(walls.end(), {e.i, e.wall, e.slot, e.i_node});
-    o.ints("lists/pairs", pairs, 5);  // i, j, slot, i_node, j_node
-    o.ints("lists/walls", walls, 4);  // i, wall, slot, i_node
-    o.vecs("lists/offset_at_build", s.lists.offset_at_build);
-    o.integer("lists/builds", s.lists.builds);
-
-    o.integer("store/stride", s.store.stride);
-    o.integer("store/active", s.store.active);
-    o.doubles("store/data", s.store.data);
-    o.ints("store/free", s.store.free);
+    o.state("solver", s);
+    o.state("solver", s.cavities);
+    o.state("particles", s.particles);
+    o.state("structure", s.structure);
+    o.state("lists", s.lists);
+    o.state("store", s.store);
 
     std::vector<long long> counts;
     std::vector<double> last;
@@ -313,70 +328,12 @@ RestartData read_restart(const std::string& path) {
                      ", this pdamp reads " + std::to_string(kVersion));
   data.fingerprint = in.text("fingerprint");
   SolverState& s = data.solver;
-  s.time = in.scalar("solver/time");
-  s.steps = in.integer("solver/steps");
-  s.dt = in.scalar("solver/dt");
-  const std::vector<double> work = in.doubles("solver/work");
-  if (work.size() != 4) throw InputError("--restart " + path + ": solver/work is not 4 values");
-  s.work.pp_normal = work[0], s.work.pp_tangential = work[1], s.work.pw_normal = work[2], s.work.pw_tangential = work[3];
-  s.particle_external = in.scalar("solver/particle_external");
-  s.initial_stored = in.scalar("solver/initial_stored");
-  s.cavity_offset = in.vecs("solver/cavity_offset");
-  s.cavity_velocity = in.vecs("solver/cavity_velocity");
-  s.cavity_force = in.vecs("solver/cavity_force");
-  s.reaction = in.vecs("solver/reaction");
-
-  ParticleState& p = s.particles;
-  in.ints_into("particles/node_id", p.node_id);
-  p.x = in.vecs("particles/x");
-  p.v = in.vecs("particles/v");
-  p.omega = in.vecs("particles/omega");
-  p.force = in.vecs("particles/force");
-  p.torque = in.vecs("particles/torque");
-  p.x_at_build = in.vecs("particles/x_at_build");
-  p.radius = in.doubles("particles/radius");
-  p.mass = in.doubles("particles/mass");
-  p.inv_mass = in.doubles("particles/inv_mass");
-  p.inv_inertia = in.doubles("particles/inv_inertia");
-  in.ints_into("particles/material", p.material);
-  in.ints_into("particles/cavity", p.cavity);
-  p.body_potential0 = in.doubles("particles/body_potential0");
-  p.applied = in.vecs("particles/applied");
-
-  StructureState& st = s.structure;
-  st.u = in.vecs("structure/u");
-  st.v = in.vecs("structure/v");
-  st.v_half = in.vecs("structure/v_half");
-  st.accel = in.vecs("structure/accel");
-  st.force = in.vecs("structure/force");
-  st.reaction = in.vecs("structure/reaction");
-  st.constraint = in.vecs("structure/constraint");
-  st.last_external = in.vecs("structure/last_external");
-  st.last_constraint = in.vecs("structure/last_constraint");
-  st.last_dashpot = in.vecs("structure/last_dashpot");
-  st.dashpot = in.scalar("structure/dashpot");
-  st.external = in.scalar("structure/external");
-
-  const std::vector<long long> pairs = in.ints("lists/pairs", 5), walls = in.ints("lists/walls", 4);
-  for (size_t k = 0; k + 5 <= pairs.size(); k += 5) {
-    PairEntry e;
-    e.i = static_cast<int>(pairs[k]), e.j = static_cast<int>(pairs[k + 1]), e.slot = static_cast<int>(pairs[k + 2]);
-    e.i_node = static_cast<int>(pairs[k + 3]), e.j_node = static_cast<int>(pairs[k + 4]);
-    s.lists.pairs.push_back(e);
-  }
-  for (size_t k = 0; k + 4 <= walls.size(); k += 4) {
-    WallEntry e;
-    e.i = static_cast<int>(walls[k]), e.wall = static_cast<int>(walls[k + 1]), e.slot = static_cast<int>(walls[k + 2]);
-    e.i_node = static_cast<int>(walls[k + 3]);
-    s.lists.walls.push_back(e);
-  }
-  s.lists.offset_at_build = in.vecs("lists/offset_at_build");
-  s.lists.builds = in.integer("lists/builds");
-
-  s.store.stride = static_cast<int>(in.integer("store/stride"));
-  s.store.active = in.integer("store/active");
-  s.store.data = in.doubles("store/data");
-  in.ints_into("store/free", s.store.free);
+  in.state("solver", s);
+  in.state("solver", s.cavities);
+  in.state("particles", s.particles);
+  in.state("structure", s.structure);
+  in.state("lists", s.lists);
+  in.state("store", s.store);
   const long long slots = s.store.stride > 0 ? static_cast<long long>(s.store.data.size()) / s.store.stride : 0;
   auto bad_slot = [&](int slot) { return slot < -1 || slot >= slots; };
   for (const PairEntry& e : s.lists.pairs)

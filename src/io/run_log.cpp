@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 
@@ -40,7 +40,7 @@ void RunLog::energy_balance(const EnergyLedger& e) {
   out_ << "\n" << std::flush;
 }
 
-void RunLog::performance(const ExplicitSolver& run, double wall_seconds) {
+void RunLog::performance(const RunView& run, double wall_seconds) {
   const double particle_steps = static_cast<double>(run.particles().size()) * static_cast<double>(run.steps());
   out_ << "== Performance ==\n";
   out_ << "  wall time: " << format_significant(wall_seconds, 4) << " s\n";

@@ -6,7 +6,7 @@
 
 namespace pdamp {
 
-class ExplicitSolver;
+class RunView;
 struct EnergyLedger;
 
 class RunLog {
@@ -17,7 +17,7 @@ class RunLog {
   void line(const std::string& text);
   void energy_balance(const EnergyLedger& e);
   /// Wall time, steps, particle-steps per second and the time per phase.
-  void performance(const ExplicitSolver& run, double wall_seconds);
+  void performance(const RunView& run, double wall_seconds);
 
  private:
   std::ofstream out_;

@@ -25,7 +25,7 @@
 #include "io/csv_writers.h"
 #include "io/output_rows.h"
 #include "model/model.h"
-#include "solver/explicit_solver.h"
+#include "solver/run_view.h"
 
 namespace pdamp {
 namespace {
@@ -190,7 +190,7 @@ class VtkWriter : public OutputWriter {
 
   double interval() const override { return model_.outputs.vtk_interval; }
 
-  void write(const ExplicitSolver& run) override {
+  void write(const RunView& run) override {
     const long long index = static_cast<long long>(frames_.size());
     const std::string particles = frame_name("particles", index), cavity = frame_name("cavity", index);
     write_polydata(particle_frame(run), out_dir_ / "frames" / particles);
@@ -207,7 +207,7 @@ class VtkWriter : public OutputWriter {
     std::string particles, cavity;
   };
 
-  vtkNew<vtkPolyData> particle_frame(const ExplicitSolver& run) {
+  vtkNew<vtkPolyData> particle_frame(const RunView& run) {
     const ParticleState& p = run.particles();
     const size_t n = p.size();
     frame_order(p, order_);
@@ -250,7 +250,7 @@ class VtkWriter : public OutputWriter {
     return data;
   }
 
-  vtkNew<vtkPolyData> cavity_frame(const ExplicitSolver& run) {
+  vtkNew<vtkPolyData> cavity_frame(const RunView& run) {
     SurfaceBuilder surface;
     const Structure& s = run.structure();
     for (const Cavity& cav : model_.cavities) {

@@ -24,17 +24,18 @@ struct RunTemperature {
   SourceLocation where;
 };
 
-enum class TangentialModel { Coulomb = 1, RegularisedCoulomb = 2, MindlinSpring = 3 };
-enum class NormalModel { FromMaterial = 1, HertzRestitution = 2 };
-
 /// *CONTACT_PARTICLE.
 struct ContactSettings {
   double friction = 0.0;       // particle-particle kinetic coefficient
   double wall_friction = 0.0;  // particle-wall
-  TangentialModel tangential = TangentialModel::Coulomb;
+  // The laws by number, as written: the contact-law registry (contact/laws/registered_laws.h) says
+  // what each number means and checks that the coefficients it needs are here.
+  int tangential_model = 1;       // TMODEL
   double viscous_friction = 0.0;  // GAMT, force*time/length (Haff-Werner)
-  NormalModel normal = NormalModel::FromMaterial;
-  double restitution = 1.0;    // COR for NMODEL 2
+  int normal_model = 1;           // NMODEL
+  double restitution = 1.0;       // COR for NMODEL 2
+  bool restitution_given = false;
+  double normal_stiffness = 0.0;  // KN for NMODEL 3, force/length
   bool given = false;
   SourceLocation where;
   // Card 2: friction against temperature (curve ids, 0 = none), evaluated at *CONTROL_TEMPERATURE.

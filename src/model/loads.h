@@ -5,7 +5,7 @@
 
 #include "core/source_location.h"
 #include "core/vec3.h"
-#include "deck/expression.h"
+#include "core/expression.h"
 
 namespace pdamp {
 

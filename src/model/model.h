@@ -6,10 +6,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "deck/card_parser.h"
-#include "deck/parameters.h"
 #include "model/cavity.h"
 #include "model/controls.h"
+#include "model/deck_notes.h"
 #include "model/loads.h"
 #include "model/material.h"
 #include "model/particles.h"

@@ -164,7 +164,7 @@ void write_particles(const Model& m, const UnitText& u, std::ostream& out) {
   }
 }
 
-void write_contact(const Model& m, const UnitText& u, std::ostream& out) {
+void write_contact(const Model& m, const UnitText& u, const std::string& laws, std::ostream& out) {
   const ContactSettings& c = m.contact;
   out << "Contact: " << (c.given ? "" : "(no *CONTACT_PARTICLE: the defaults) ");
   out << "friction particle-particle " << u.plain(c.friction) << ", particle-wall " << u.plain(c.wall_friction);
@@ -173,14 +173,7 @@ void write_contact(const Model& m, const UnitText& u, std::ostream& out) {
         << (c.friction_curve ? " [curve " + std::to_string(c.friction_curve) + "]" : std::string())
         << ", FRICW = " << u.plain(c.card_wall_friction)
         << (c.wall_friction_curve ? " [curve " + std::to_string(c.wall_friction_curve) + "]" : std::string()) << ")";
-  out << "\n  tangential: "
-      << (c.tangential == TangentialModel::Coulomb              ? "Coulomb (paper eq. 6)"
-          : c.tangential == TangentialModel::RegularisedCoulomb ? "Coulomb with viscous friction GAMT = " + u.plain(c.viscous_friction)
-                                                                : std::string("Mindlin spring with a Coulomb limit"))
-      << "\n  normal: "
-      << (c.normal == NormalModel::FromMaterial ? std::string("from the material (Hertz or Lee-Radok)")
-                                                : "Hertz with restitution damping, COR = " + u.plain(c.restitution))
-      << "\n";
+  out << "\n" << laws;
 }
 
 void write_loads(const Model& m, const UnitText& u, std::ostream& out) {
@@ -241,7 +234,7 @@ void write_controls_and_outputs(const Model& m, const UnitText& u, std::ostream&
 
 }  // namespace
 
-void write_model_summary(const Model& m, std::ostream& out) {
+void write_model_summary(const Model& m, const std::string& contact_laws, std::ostream& out) {
   const UnitText u(m.units);
   out << "Deck: " << m.deck_path << "\n";
   if (!m.title.empty()) out << "Title: " << m.title << "\n";
@@ -261,7 +254,7 @@ void write_model_summary(const Model& m, std::ostream& out) {
   write_cavities(m, u, out);
   write_materials(m, u, out);
   write_particles(m, u, out);
-  write_contact(m, u, out);
+  write_contact(m, u, contact_laws, out);
   write_loads(m, u, out);
   write_controls_and_outputs(m, u, out);
   if (!m.ignored_fields.empty()) {

@@ -5,7 +5,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/text.h"
+#include "core/sphere.h"
+#include "solver/run_failures.h"
 
 namespace pdamp {
 
@@ -13,10 +14,10 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step)
     : model_(&model),
       dt_(step.dt),
       body_(model.gravity, model.centrifugal),
-      materials_(build_material_table(model, step.dt)),
-      passes_(select_force_passes(model)),
+      laws_(select_contact_laws(model)),
+      materials_(build_material_table(model, laws_, step.dt)),
       structure_(model, body_),
-      store_(passes_.stride) {
+      store_(laws_.stride) {
   const size_t n = model.particles.size();
   particles_.resize(n);
   double d_sum = 0.0;
@@ -26,9 +27,9 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step)
     particles_.node_id[k] = s.node;
     particles_.x[k] = s.position;
     particles_.radius[k] = s.radius;
-    particles_.mass[k] = mat.density * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+    particles_.mass[k] = sphere_mass(mat.density, s.radius);
     particles_.inv_mass[k] = 1.0 / particles_.mass[k];
-    particles_.inv_inertia[k] = 1.0 / (0.4 * particles_.mass[k] * s.radius * s.radius);
+    particles_.inv_inertia[k] = 1.0 / sphere_inertia(particles_.mass[k], s.radius);
     particles_.material[k] = materials_.index_of(mat.id);
     particles_.cavity[k] = static_cast<int>(std::find_if(model.cavities.begin(), model.cavities.end(),
                                                          [&](const Cavity& c) { return c.id == s.cavity; }) -
@@ -52,6 +53,15 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step)
   cavity_velocity_.assign(model.cavities.size(), Vec3::Zero());
   cavity_force_.assign(model.cavities.size(), Vec3::Zero());
   reaction_.assign(structure_.nodes.size(), Vec3::Zero());
+  context_.pp_table = &materials_.particle_particle;
+  context_.pw_table = &materials_.particle_wall;
+  context_.material_count = materials_.count();
+  context_.walls = &walls_;
+  context_.cavity_offset = &cavity_offset_;
+  context_.cavity_velocity = &cavity_velocity_;
+  context_.cavity_force = &cavity_force_;
+  context_.overlap_limit = kOverlapLimit;
+  context_.has_facets = has_facets_;
   update_cavities();
   // A structure that starts displaced (*INITIAL_DISPLACEMENT_NODE) carries its cavities, and the
   // particles in them, along: the deck places particles in the cavities as defined.
@@ -139,20 +149,10 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
   timer_.mark(Phase::ClearForces);
 
   for (Vec3& f : cavity_force_) f.setZero();
-  ContactContext ctx;
-  ctx.pp_table = &materials_.particle_particle;
-  ctx.pw_table = &materials_.particle_wall;
-  ctx.material_count = materials_.count();
-  ctx.dt = dt_for_work;
-  ctx.walls = &walls_;
-  ctx.cavity_offset = &cavity_offset_;
-  ctx.cavity_velocity = &cavity_velocity_;
-  ctx.cavity_force = &cavity_force_;
-  ctx.overlap_limit = kOverlapLimit;
-  ctx.has_facets = has_facets_;
+  context_.dt = dt_for_work;
   watch_.worst_overlap = 0.0;
-  passes_.pairs(p, lists_.pairs, store_, ctx, work_, watch_);
-  passes_.walls(p, lists_.walls, store_, ctx, work_, watch_);
+  laws_.pairs(p, lists_.pairs, store_, context_, work_, watch_);
+  laws_.walls(p, lists_.walls, store_, context_, work_, watch_);
   timer_.mark(Phase::Contacts);
 
   for (Vec3& r : reaction_) r.setZero();
@@ -171,16 +171,30 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
   timer_.mark(Phase::Structure);
 }
 
+// The step, in its fixed phase order (architecture.md).
 void ExplicitSolver::step() {
-  ParticleState& p = particles_;
-  const size_t n = p.size();
-  const double dt = dt_, half = 0.5 * dt;
   timer_.start();
+  const double max_move = kick_and_drift(dt_);
+  timer_.mark(Phase::Integrate);
+  update_cavities();
+  timer_.mark(Phase::Cavities);
+  if (lists_.needs_rebuild(cavity_offset_, skin_, max_move)) rebuild_lists();
+  timer_.mark(Phase::Neighbours);
+  compute_forces(dt_);  // marks ClearForces, Contacts and Structure
+  kick(0.5 * dt_);
+  structure_.end_step(dt_);
+  timer_.mark(Phase::Velocities);
+  check_failures();
+  timer_.mark(Phase::Checks);
+}
 
+double ExplicitSolver::kick_and_drift(double dt) {
+  ParticleState& p = particles_;
+  const double half = 0.5 * dt;
   // Half kick and drift; track how far anything moved since the lists were built.
   double max_move2 = 0.0;
   bool finite = true;
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = 0; k < p.size(); ++k) {
     p.v[k] += half * p.inv_mass[k] * p.force[k];
     p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
     p.x[k] += dt * p.v[k];
@@ -191,55 +205,36 @@ void ExplicitSolver::step() {
   structure_.begin_step(time_, dt);
   time_ += dt;
   ++steps_;
-  timer_.mark(Phase::Integrate);
-  if (!finite) {
-    for (size_t k = 0; k < n; ++k)
-      if (!p.x[k].allFinite())
-        fail("particle " + std::to_string(p.node_id[k]) +
-             " has a position that is not a number; likely cause: an unstable time step or a bad load");
-  }
+  if (!finite)
+    for (size_t k = 0; k < p.size(); ++k)
+      if (!p.x[k].allFinite()) throw RunError(at_step(time_, steps_, not_finite_message(p.node_id[k])));
+  return std::sqrt(max_move2);
+}
 
-  update_cavities();
-  timer_.mark(Phase::Cavities);
-
-  if (lists_.needs_rebuild(cavity_offset_, skin_, std::sqrt(max_move2))) rebuild_lists();
-  timer_.mark(Phase::Neighbours);
-
-  compute_forces(dt);
-
-  for (size_t k = 0; k < n; ++k) {
+void ExplicitSolver::kick(double half) {
+  ParticleState& p = particles_;
+  for (size_t k = 0; k < p.size(); ++k) {
     p.v[k] += half * p.inv_mass[k] * p.force[k];
     p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
   }
-  structure_.end_step(dt);
-  timer_.mark(Phase::Velocities);
-
-  if (watch_.escaped >= 0) {
-    const int k = watch_.escaped;
-    const int cavity = watch_.escaped_wall >= 0 ? walls_[static_cast<size_t>(watch_.escaped_wall)].cavity
-                                                : -1 - watch_.escaped_wall;
-    fail("particle " + std::to_string(p.node_id[static_cast<size_t>(k)]) + " left cavity " +
-         std::to_string(model_->cavities[static_cast<size_t>(cavity)].id) +
-         "; likely cause: the time step is too large for its speed, or the wall is too soft (wall E)");
-  }
-  if (watch_.worst_overlap > kOverlapLimit) {
-    const int i = watch_.worst_i;
-    std::string who = "particle " + std::to_string(p.node_id[static_cast<size_t>(i)]);
-    who += watch_.worst_j >= 0 ? " and particle " + std::to_string(p.node_id[static_cast<size_t>(watch_.worst_j)])
-                               : " and the wall of cavity " +
-                                     std::to_string(model_->cavities[static_cast<size_t>(
-                                         walls_[static_cast<size_t>(watch_.worst_wall)].cavity)].id);
-    fail(who + " overlap by " + format_real(std::round(watch_.worst_overlap * 1000) / 10) +
-         " % of a radius (limit " + format_real(kOverlapLimit * 100) +
-         " %); likely cause: the time step is too large for the impact speed (set VMAX or DTINIT)");
-  }
-  timer_.mark(Phase::Checks);
 }
 
-void ExplicitSolver::fail(const std::string& message) const {
-  std::ostringstream text;
-  text << "t = " << format_real(time_) << " (step " << steps_ << "): " << message;
-  throw RunError(text.str());
+void ExplicitSolver::check_failures() const {
+  const ParticleState& p = particles_;
+  auto node = [&](int k) { return p.node_id[static_cast<size_t>(k)]; };
+  auto cavity_id = [&](int cavity) { return model_->cavities[static_cast<size_t>(cavity)].id; };
+  auto wall_cavity = [&](int wall) { return walls_[static_cast<size_t>(wall)].cavity; };
+  if (watch_.escaped >= 0) {
+    // A negative wall names a faceted cavity, -1 - its index (found at the rebuild).
+    const int cavity = watch_.escaped_wall >= 0 ? wall_cavity(watch_.escaped_wall) : -1 - watch_.escaped_wall;
+    throw RunError(at_step(time_, steps_, escape_message(node(watch_.escaped), cavity_id(cavity))));
+  }
+  if (watch_.worst_overlap > kOverlapLimit) {
+    const int partner = watch_.worst_j >= 0 ? node(watch_.worst_j) : -1;
+    const int cavity = watch_.worst_j >= 0 ? -1 : cavity_id(wall_cavity(watch_.worst_wall));
+    throw RunError(at_step(time_, steps_,
+                           overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit)));
+  }
 }
 
 EnergyLedger ExplicitSolver::energy() const {
@@ -256,13 +251,13 @@ EnergyLedger ExplicitSolver::energy() const {
   double pp_n = 0.0, pp_t = 0.0, pw_n = 0.0, pw_t = 0.0;
   for (const PairEntry& c : lists_.pairs)
     if (c.slot >= 0) {
-      pp_n += store_.slot(c.slot)[6];
-      pp_t += store_.slot(c.slot)[7];
+      pp_n += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
+      pp_t += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
     }
   for (const WallEntry& c : lists_.walls)
     if (c.slot >= 0) {
-      pw_n += store_.slot(c.slot)[6];
-      pw_t += store_.slot(c.slot)[7];
+      pw_n += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
+      pw_t += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
     }
   e.pe_contact = pp_n + pp_t + pw_n + pw_t;
   e.w_external = structure_.energy().external + particle_external_;

@@ -1,21 +1,21 @@
 #pragma once
 // The explicit loop: velocity Verlet for particles (translation and rotation) and structure, with a
-// fixed, named phase order per step (architecture.md), each phase timed.
+// fixed, named phase order per step (architecture.md), each phase timed. step() reads as that order;
+// what the phases do lives in the functions it calls, the failure messages in run_failures.h.
 #include <string>
 #include <unordered_map>
 #include <vector>
 
-#include "contact/contact_forces.h"
+#include "contact/contact_laws.h"
 #include "contact/contact_store.h"
+#include "contact/material_table.h"
 #include "contact/neighbor_lists.h"
 #include "contact/walls.h"
 #include "model/model.h"
 #include "solver/body_loads.h"
 #include "solver/energy_ledger.h"
-#include "solver/material_table.h"
-#include "solver/particle_state.h"
+#include "solver/run_view.h"
 #include "solver/solver_state.h"
-#include "solver/phase_timer.h"
 #include "solver/structure.h"
 #include "solver/time_step.h"
 
@@ -24,43 +24,49 @@ namespace pdamp {
 /// Overlap (fraction of the smaller radius) beyond which a run stops: the step is too large.
 constexpr double kOverlapLimit = 0.05;
 
-class ExplicitSolver {
+class ExplicitSolver final : public RunView {
  public:
   ExplicitSolver(const Model& model, const TimeStepChoice& step);
+  ExplicitSolver(const ExplicitSolver&) = delete;  // context_ points into this object
+  ExplicitSolver& operator=(const ExplicitSolver&) = delete;
 
   /// One step of dt. Throws RunError when the run goes wrong (escape, NaN, excessive overlap).
   void step();
   bool finished() const;
 
-  double time() const { return time_; }
-  long long steps() const { return steps_; }
-  double dt() const { return dt_; }
-  const Model& model() const { return *model_; }
-  const ParticleState& particles() const { return particles_; }
-  const Structure& structure() const { return structure_; }
-  const std::vector<Vec3>& cavity_force() const { return cavity_force_; }
-  /// The ledger now (sums the stored contact energy: call at output times, not every step).
-  EnergyLedger energy() const;
-  const PhaseTimer& timer() const { return timer_; }
-  long long neighbour_builds() const { return lists_.builds(); }
-  size_t active_contacts() const { return store_.active(); }
-  const std::string& law_description() const { return passes_.description; }
+  const Model& model() const override { return *model_; }
+  double time() const override { return time_; }
+  long long steps() const override { return steps_; }
+  double dt() const override { return dt_; }
+  const ParticleState& particles() const override { return particles_; }
+  const Structure& structure() const override { return structure_; }
+  const std::vector<Vec3>& cavity_force() const override { return cavity_force_; }
+  EnergyLedger energy() const override;
+  const PhaseTimer& timer() const override { return timer_; }
+  /// The run loop charges the outputs it writes between steps to the step's timer.
+  PhaseTimer& timer() { return timer_; }
+  long long neighbour_builds() const override { return lists_.builds(); }
+  size_t active_contacts() const override { return store_.active(); }
+  const std::string& law_description() const { return laws_.description; }
+  const ContactLaws& laws() const { return laws_; }
   double skin() const { return skin_; }
   /// The complete dynamic state (solver/solver_state.h), and back: a solver built from the same model
   /// and given a saved state continues exactly as the saved one would have. restore_state throws
   /// RunError when the state does not fit this model (sizes, dt, history stride).
-  SolverState save_state() const;
+  SolverState save_state() const override;
   void restore_state(const SolverState& s);
-  /// Index of the particle on node `id`, or -1.
-  int particle_index(int node_id) const;
-  /// Initial position of particle node `id`.
-  const Vec3& initial_position(int node_id) const { return x0_.at(node_id); }
+  int particle_index(int node_id) const override;
+  const Vec3& initial_position(int node_id) const override { return x0_.at(node_id); }
 
  private:
+  /// Half kick and drift of the particles, the structure's first half step; returns the largest
+  /// particle move since the lists were built. Throws RunError on a position that is not a number.
+  double kick_and_drift(double dt);
+  void kick(double half);
   void compute_forces(double dt_for_work);
   void rebuild_lists();
   void update_cavities();
-  [[noreturn]] void fail(const std::string& message) const;
+  void check_failures() const;
 
   const Model* model_;
   double dt_;
@@ -68,8 +74,8 @@ class ExplicitSolver {
   long long steps_ = 0;
   double skin_ = 0.0;
   BodyLoads body_;
+  ContactLaws laws_;
   MaterialTable materials_;
-  ForcePasses passes_;
   ParticleState particles_;
   Structure structure_;
   std::vector<WallPrimitive> walls_;
@@ -80,6 +86,7 @@ class ExplicitSolver {
   ContactStore store_;
   ContactWork work_;
   ContactWatch watch_;
+  ContactContext context_;  ///< what the force pass reads besides the particles, set up once
   PhaseTimer timer_;
   std::unordered_map<int, Vec3> x0_;
   std::unordered_map<int, int> index_of_node_;

@@ -2,6 +2,7 @@
 #include "solver/solver_state.h"
 
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
 #include "solver/explicit_solver.h"
@@ -10,26 +11,30 @@
 namespace pdamp {
 namespace {
 
-template <typename T>
-void check_size(const std::vector<T>& v, size_t n, const char* what) {
-  if (v.size() != n)
-    throw RunError(std::string("restart: ") + what + " has " + std::to_string(v.size()) + " entries, this model " +
-                   std::to_string(n));
+// The structural nodes' dynamic fields and where StructureState keeps each (the nodes are an
+// array of structs; the state, like the file, one vector per field).
+constexpr std::pair<std::vector<Vec3> StructureState::*, Vec3 StructuralNode::*> kNodeFields[] = {
+    {&StructureState::u, &StructuralNode::u},
+    {&StructureState::v, &StructuralNode::v},
+    {&StructureState::v_half, &StructuralNode::v_half},
+    {&StructureState::accel, &StructuralNode::accel},
+    {&StructureState::force, &StructuralNode::force},
+    {&StructureState::reaction, &StructuralNode::reaction},
+    {&StructureState::constraint, &StructuralNode::constraint},
+};
+
+template <class State>
+void check_sizes(const State& s, size_t n, const char* what) {
+  const std::string field = field_of_other_size(s, n);
+  if (!field.empty()) throw RunError(std::string("restart: ") + what + " (" + field + ") do not match this model's " + std::to_string(n));
 }
 
 }  // namespace
 
 void Structure::save_state(StructureState& s) const {
   s = StructureState{};
-  for (const StructuralNode& n : nodes) {
-    s.u.push_back(n.u);
-    s.v.push_back(n.v);
-    s.v_half.push_back(n.v_half);
-    s.accel.push_back(n.accel);
-    s.force.push_back(n.force);
-    s.reaction.push_back(n.reaction);
-    s.constraint.push_back(n.constraint);
-  }
+  for (const auto& [state_field, node_field] : kNodeFields)
+    for (const StructuralNode& n : nodes) (s.*state_field).push_back(n.*node_field);
   s.last_external = last_external_;
   s.last_constraint = last_constraint_;
   s.last_dashpot = last_dashpot_;
@@ -38,20 +43,9 @@ void Structure::save_state(StructureState& s) const {
 }
 
 void Structure::restore_state(const StructureState& s) {
-  const size_t n = nodes.size();
-  for (const auto* v : {&s.u, &s.v, &s.v_half, &s.accel, &s.force, &s.reaction, &s.constraint, &s.last_external,
-                        &s.last_constraint, &s.last_dashpot})
-    check_size(*v, n, "the structure");
-  for (size_t k = 0; k < n; ++k) {
-    StructuralNode& node = nodes[k];
-    node.u = s.u[k];
-    node.v = s.v[k];
-    node.v_half = s.v_half[k];
-    node.accel = s.accel[k];
-    node.force = s.force[k];
-    node.reaction = s.reaction[k];
-    node.constraint = s.constraint[k];
-  }
+  check_sizes(s, nodes.size(), "the structure's fields");
+  for (const auto& [state_field, node_field] : kNodeFields)
+    for (size_t k = 0; k < nodes.size(); ++k) nodes[k].*node_field = (s.*state_field)[k];
   last_external_ = s.last_external;
   last_constraint_ = s.last_constraint;
   last_dashpot_ = s.last_dashpot;
@@ -71,9 +65,7 @@ SolverState ExplicitSolver::save_state() const {
   s.work = work_;
   s.particle_external = particle_external_;
   s.initial_stored = initial_stored_;
-  s.cavity_offset = cavity_offset_;
-  s.cavity_velocity = cavity_velocity_;
-  s.cavity_force = cavity_force_;
+  s.cavities = {cavity_offset_, cavity_velocity_, cavity_force_};
   s.reaction = reaction_;
   return s;
 }
@@ -82,18 +74,11 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   if (std::memcmp(&s.dt, &dt_, sizeof dt_) != 0)
     throw RunError("restart: the saved time step " + std::to_string(s.dt) + " is not this model's " + std::to_string(dt_));
   const size_t n = particles_.size();
-  const ParticleState& p = s.particles;
-  check_size(p.node_id, n, "the particles");
-  for (const auto* v : {&p.x, &p.v, &p.omega, &p.force, &p.torque, &p.x_at_build}) check_size(*v, n, "the particles");
-  for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) check_size(*v, n, "the particles");
-  check_size(p.material, n, "the particles");
-  check_size(p.cavity, n, "the particles");
-  check_size(p.body_potential0, n, "the particles' body potential");
-  check_size(p.applied, n, "the particles' loads");
-  for (const auto* v : {&s.cavity_offset, &s.cavity_velocity, &s.cavity_force})
-    check_size(*v, cavity_offset_.size(), "the cavities");
-  check_size(s.reaction, reaction_.size(), "the reactions");
-  check_size(s.lists.offset_at_build, cavity_offset_.size(), "the lists' cavity offsets");
+  check_sizes(s.particles, n, "the particles");
+  check_sizes(s.cavities, cavity_offset_.size(), "the cavities");
+  if (s.reaction.size() != reaction_.size()) throw RunError("restart: the reactions do not match this model's nodes");
+  if (s.lists.offset_at_build.size() != cavity_offset_.size())
+    throw RunError("restart: the lists' cavity offsets do not match this model's cavities");
   for (const PairEntry& e : s.lists.pairs)
     if (e.i < 0 || e.j < 0 || static_cast<size_t>(e.i) >= n || static_cast<size_t>(e.j) >= n)
       throw RunError("restart: a neighbour pair names a particle that does not exist");
@@ -110,9 +95,9 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   work_ = s.work;
   particle_external_ = s.particle_external;
   initial_stored_ = s.initial_stored;
-  cavity_offset_ = s.cavity_offset;
-  cavity_velocity_ = s.cavity_velocity;
-  cavity_force_ = s.cavity_force;
+  cavity_offset_ = s.cavities.offset;
+  cavity_velocity_ = s.cavities.velocity;
+  cavity_force_ = s.cavities.force;
   reaction_ = s.reaction;
   index_of_node_.clear();
   for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);

@@ -2,12 +2,15 @@
 // The complete dynamic state of a run, as plain vectors and scalars: what a restart file holds.
 // Restoring it into a solver built from the same model continues the run bit for bit. What the
 // constructor derives from the model alone (materials, walls, dt, x0, ...) is not part of it.
+// Each struct lists its fields once (core/field_list.h); the restart file names its datasets so.
 #include <vector>
 
+#include "contact/contact_store.h"
 #include "contact/force_kernel.h"
 #include "contact/neighbor_lists.h"
+#include "core/field_list.h"
 #include "core/vec3.h"
-#include "solver/particle_state.h"
+#include "state/particle_state.h"
 
 namespace pdamp {
 
@@ -16,36 +19,62 @@ struct StructureState {
   std::vector<Vec3> u, v, v_half, accel, force, reaction, constraint;
   std::vector<Vec3> last_external, last_constraint, last_dashpot;
   double dashpot = 0.0, external = 0.0;  // StructureEnergy
+
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("u", s.u);
+    visit("v", s.v);
+    visit("v_half", s.v_half);
+    visit("accel", s.accel);
+    visit("force", s.force);
+    visit("reaction", s.reaction);
+    visit("constraint", s.constraint);
+    visit("last_external", s.last_external);
+    visit("last_constraint", s.last_constraint);
+    visit("last_dashpot", s.last_dashpot);
+    visit("dashpot", s.dashpot);
+    visit("external", s.external);
+  }
 };
 
-/// Neighbour lists with their history slots, the walls' build offsets and the build count.
-struct NeighborListsState {
-  std::vector<PairEntry> pairs;
-  std::vector<WallEntry> walls;
-  std::vector<Vec3> offset_at_build;
-  long long builds = 0;
-};
+/// Cavities: where each one is (its master node's translation), how fast its walls move and the
+/// particles' force on it at the last step.
+struct CavityState {
+  std::vector<Vec3> offset, velocity, force;
 
-/// Contact history store: the slot array, the LIFO free list and the number of active slots.
-struct ContactStoreState {
-  int stride = 1;
-  long long active = 0;
-  std::vector<double> data;
-  std::vector<int> free;
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("cavity_offset", s.offset);
+    visit("cavity_velocity", s.velocity);
+    visit("cavity_force", s.force);
+  }
 };
 
 struct SolverState {
   double time = 0.0;
   long long steps = 0;
   double dt = 0.0;                    ///< checked on restore, not set
-  ParticleState particles;            ///< every field, in the current (reordered) particle order
-  StructureState structure;
-  NeighborListsState lists;
-  ContactStoreState store;
   ContactWork work;                   ///< work done on the contacts so far
   double particle_external = 0.0;
   double initial_stored = 0.0;
-  std::vector<Vec3> cavity_offset, cavity_velocity, cavity_force, reaction;
+  std::vector<Vec3> reaction;         ///< the cavities' forces summed on each structural node
+  ParticleState particles;            ///< every field, in the current (reordered) particle order
+  StructureState structure;
+  CavityState cavities;
+  NeighborListsState lists;
+  ContactStoreState store;
+
+  /// The run's own values; the parts above list theirs.
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("time", s.time);
+    visit("steps", s.steps);
+    visit("dt", s.dt);
+    visit("work", s.work);
+    visit("particle_external", s.particle_external);
+    visit("initial_stored", s.initial_stored);
+    visit("reaction", s.reaction);
+  }
 };
 
 }  // namespace pdamp

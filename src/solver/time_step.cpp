@@ -6,13 +6,11 @@
 
 #include "core/error.h"
 #include "core/text.h"
-#include "solver/material_table.h"
+#include "contact/contact_laws.h"
+#include "contact/material_table.h"
+#include "core/sphere.h"
 
 namespace pdamp {
-
-double hertz_contact_time(double m_eff, double r_eff, double e_eff, double v) {
-  return 2.868 * std::pow(m_eff * m_eff / (r_eff * e_eff * e_eff * v), 0.2);
-}
 
 double rayleigh_time(double radius, double density, double youngs, double poisson) {
   const double shear = youngs / (2.0 * (1.0 + poisson));
@@ -89,7 +87,8 @@ double estimate_impact_speed(const Model& m) {
 TimeStepChoice choose_time_step(const Model& m) {
   TimeStepChoice c;
   // The smallest particle of each material governs both characteristic times.
-  const MaterialTable table = build_material_table(m, 1.0);
+  const ContactLaws laws = select_contact_laws(m);
+  const MaterialTable table = build_material_table(m, laws, 1.0);
   double t_rayleigh = INFINITY, t_contact = INFINITY;
   c.impact_speed = m.controls.impact_speed;
   if (c.impact_speed <= 0.0) {
@@ -100,15 +99,15 @@ TimeStepChoice choose_time_step(const Model& m) {
     const Material& mat = m.part_material(part_id);
     t_rayleigh = std::min(t_rayleigh, rayleigh_time(radius, mat.density, mat.youngs_modulus, mat.poisson_ratio));
     if (c.impact_speed <= 0.0) return;
-    const double mass = mat.density * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    const double mass = sphere_mass(mat.density, radius);
     const int a = table.index_of(mat.id);
     // Against an equal sphere, and against each wall material.
-    const double e_pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)].e_star;
-    t_contact = std::min(t_contact, hertz_contact_time(mass / 2, radius / 2, e_pp, c.impact_speed));
+    const MaterialPair& pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)];
+    t_contact = std::min(t_contact, laws.contact_time(mass / 2, radius / 2, pp, c.impact_speed));
     for (const Cavity& cav : m.cavities) {
       const int w = table.index_of(m.part(cav.wall_part)->material);
-      const double e_pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)].e_star;
-      t_contact = std::min(t_contact, hertz_contact_time(mass, radius, e_pw, c.impact_speed));
+      const MaterialPair& pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)];
+      t_contact = std::min(t_contact, laws.contact_time(mass, radius, pw, c.impact_speed));
     }
   };
   for (const ParticleSphere& p : m.particles) consider(p.part, p.radius);  // generated ones included
@@ -120,14 +119,8 @@ TimeStepChoice choose_time_step(const Model& m) {
     if (s.node2) mass = std::min(mass, m.node_mass(s.node2));
     if (s.stiffness > 0.0 && mass > 0.0) t_structure = std::min(t_structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
   }
-  // Viscous friction (TMODEL 2) is explicit: GAMT dt must stay below the slip mass (2/7 m for a
-  // sphere on a wall), or the friction force overshoots and chatters.
-  double t_viscous = INFINITY;
-  if (m.contact.tangential == TangentialModel::RegularisedCoulomb && m.contact.viscous_friction > 0.0)
-    for (const ParticleSphere& p : m.particles) {
-      const double mass = m.part_material(p.part).density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
-      t_viscous = std::min(t_viscous, 0.5 * (2.0 / 7.0) * mass / m.contact.viscous_friction);
-    }
+  // An explicit tangential law may limit the step (viscous friction, TMODEL 2).
+  const double t_viscous = laws.step_limit(m);
   c.rayleigh_time = std::isfinite(t_rayleigh) ? t_rayleigh : 0.0;
   c.contact_time = std::isfinite(t_contact) ? t_contact : 0.0;
 

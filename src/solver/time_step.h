@@ -1,6 +1,7 @@
 #pragma once
 // The time step: DTINIT when given, else TSSFAC times the smaller of a fraction of the Rayleigh
-// time and a fraction of the Hertz contact time at the impact speed VMAX (or an estimate of it).
+// time and a fraction of the normal law's contact time at the impact speed VMAX (or an estimate of
+// it), and below any limit the tangential law sets.
 #include <string>
 
 #include "model/model.h"
@@ -23,8 +24,6 @@ constexpr double kStepsPerContact = 50.0;
 
 TimeStepChoice choose_time_step(const Model& model);
 
-/// Hertz contact time of an impact at speed v: 2.868 (m*^2 / (R* E*^2 v))^(1/5).
-double hertz_contact_time(double m_eff, double r_eff, double e_eff, double v);
 /// Rayleigh wave time across a sphere: pi r sqrt(rho/G) / (0.1631 nu + 0.8766).
 double rayleigh_time(double radius, double density, double youngs, double poisson);
 

@@ -1,9 +1,10 @@
 #pragma once
-// The particles as structure of arrays: one vector per field. Indices change when the particles are
-// reordered for locality; node ids never do.
+// The particles as structure of arrays: one vector per field, listed once in fields(). Indices
+// change when the particles are reordered for locality; node ids never do.
 #include <cstddef>
 #include <vector>
 
+#include "core/field_list.h"
 #include "core/vec3.h"
 
 namespace pdamp {
@@ -25,10 +26,31 @@ struct ParticleState {
   std::vector<double> body_potential0;  ///< m times the body-load potential at the start (for pe_body)
   std::vector<Vec3> applied;     ///< node loads and Coriolis at the last step (trapezoidal work)
 
+  /// Every field, once (core/field_list.h): resize, reorder, the restart file's datasets and their
+  /// size checks all use this list.
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("node_id", s.node_id);
+    visit("x", s.x);
+    visit("v", s.v);
+    visit("omega", s.omega);
+    visit("force", s.force);
+    visit("torque", s.torque);
+    visit("x_at_build", s.x_at_build);
+    visit("radius", s.radius);
+    visit("mass", s.mass);
+    visit("inv_mass", s.inv_mass);
+    visit("inv_inertia", s.inv_inertia);
+    visit("material", s.material);
+    visit("cavity", s.cavity);
+    visit("body_potential0", s.body_potential0);
+    visit("applied", s.applied);
+  }
+
   size_t size() const { return x.size(); }
-  void resize(size_t n);
+  void resize(size_t n) { resize_fields(*this, n); }
   /// Applies one permutation to every field: new index k holds old index order[k].
-  void reorder(const std::vector<size_t>& order);
+  void reorder(const std::vector<size_t>& order) { permute_fields(*this, order); }
 };
 
 }  // namespace pdamp

@@ -4,7 +4,8 @@
 
 namespace pdamp {
 
-/// Everything a law needs that depends only on the two materials (and the fixed time step).
+/// Everything a law needs that depends only on the two materials (and the fixed time step). The
+/// moduli come from the materials (material_table.cpp); the rest from each law's resolve().
 struct MaterialPair {
   double e_star = 0.0;     ///< effective modulus 1/((1-nu_i^2)/E_i + (1-nu_j^2)/E_j), force/length^2
   double g_star = 0.0;     ///< effective shear modulus 1/(2(2-nu_i)(1+nu_i)/E_i + ...), force/length^2
@@ -19,6 +20,7 @@ struct MaterialPair {
   double tau = 0.0;        ///< effective relaxation time (0: elastic)
   double decay = 0.0;      ///< exp(-dt/tau)
   double ramp = 0.0;       ///< (tau/dt)(1 - exp(-dt/tau)): weight of this step's increment
+  double normal_stiffness = 0.0;  ///< KN of the linear spring law, force/length
 };
 
 }  // namespace pdamp

@@ -4,7 +4,7 @@
 #include "core/vec3.h"
 #include "deck/card_parser.h"
 #include "deck/card_schema.h"
-#include "model/model_builder.h"
+#include "deck/model_builder.h"
 
 namespace pdamp {
 

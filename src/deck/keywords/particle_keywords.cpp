@@ -63,14 +63,16 @@ KeywordSpec contact_particle_keyword() {
                 true, nullptr};
   k.head = {CardSpec{{optional_real("FRIC", 0.0, "1", non_negative(), "kinetic friction, particle-particle"),
                       optional_real("FRICW", 0.0, "1", non_negative(), "kinetic friction, particle-wall (default FRIC)"),
-                      optional_int("TMODEL", 1, between(1, 3),
+                      optional_int("TMODEL", 1, positive(),
                                    "1 Coulomb (paper eq. 6), 2 Coulomb with viscous friction GAMT, 3 Mindlin spring"),
                       optional_real("GAMT", 0.0, "force*time/length", non_negative(),
                                     "viscous friction coefficient for TMODEL 2 (Haff-Werner)"),
-                      optional_int("NMODEL", 1, between(1, 2),
-                                   "1 from the material (Hertz or Lee-Radok), 2 Hertz with restitution damping"),
+                      optional_int("NMODEL", 1, positive(),
+                                   "1 from the material (Hertz or Lee-Radok), 2 Hertz with restitution damping, "
+                                   "3 linear spring KN"),
                       optional_real("COR", 1.0, "1", Bounds{0.0, 1.0, true, false},
-                                    "coefficient of restitution for NMODEL 2")}}};
+                                    "coefficient of restitution for NMODEL 2"),
+                      optional_real("KN", 0.0, "force/length", non_negative(), "normal stiffness for NMODEL 3")}}};
   // Card 2 (like LS-DYNA's THERMAL_FRICTION card of a contact): friction against temperature.
   CardSpec thermal{{optional_int("LCFRIC", 0, non_negative(),
                                  "curve of FRIC against temperature (*CONTROL_TEMPERATURE); 0: FRIC"),
@@ -87,16 +89,15 @@ KeywordSpec contact_particle_keyword() {
     s.friction_curve = b.head()[1].integer("LCFRIC");
     s.wall_friction_curve = b.head()[1].integer("LCFRICW");
     s.curves_where = b.head()[1].where();
-    s.tangential = static_cast<TangentialModel>(c.integer("TMODEL"));
+    // What each law number needs is checked by the contact-law registry (select_contact_laws).
+    s.tangential_model = static_cast<int>(c.integer("TMODEL"));
     s.viscous_friction = c.real("GAMT");
-    s.normal = static_cast<NormalModel>(c.integer("NMODEL"));
+    s.normal_model = static_cast<int>(c.integer("NMODEL"));
     s.restitution = c.real("COR");
+    s.restitution_given = c.given("COR");
+    s.normal_stiffness = c.real("KN");
     s.given = true;
     s.where = c.where();
-    if (s.tangential == TangentialModel::RegularisedCoulomb && s.viscous_friction <= 0)
-      c.fail("GAMT", "TMODEL 2 needs a viscous friction coefficient GAMT > 0");
-    if (s.normal == NormalModel::HertzRestitution && !c.given("COR"))
-      c.fail("COR", "NMODEL 2 needs the coefficient of restitution COR");
   };
   return k;
 }

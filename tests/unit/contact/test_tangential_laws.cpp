@@ -3,7 +3,9 @@
 
 #include <cmath>
 
-#include "contact/laws/tangential_laws.h"
+#include "contact/laws/coulomb.h"
+#include "contact/laws/mindlin.h"
+#include "contact/laws/viscous_coulomb.h"
 
 using namespace pdamp;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "deck/expression.h"
+#include "core/expression.h"
 
 using pdamp::Expression;
 using pdamp::ExpressionError;

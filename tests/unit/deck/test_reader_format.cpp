@@ -70,7 +70,7 @@ TEST_CASE("reader: defaults for blank fields, comments and blank lines", "[reade
   CHECK(m.controls.time_step_scale == 1.0);
   CHECK(m.contact.friction == 0.2);
   CHECK(m.contact.wall_friction == 0.2);  // FRICW defaults to FRIC
-  CHECK(m.contact.tangential == pdamp::TangentialModel::RegularisedCoulomb);
+  CHECK(m.contact.tangential_model == 2);
   CHECK(m.contact.viscous_friction == 0.01);
   REQUIRE(m.nodes.size() == 2);
   CHECK(m.nodes[0].position == pdamp::Vec3::Zero());

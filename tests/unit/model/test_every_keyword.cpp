@@ -114,8 +114,8 @@ TEST_CASE("every keyword: contact, loads, curves, initial conditions", "[keyword
   const pdamp::Model& m = model();
   CHECK(m.contact.friction == 0.3);
   CHECK(m.contact.wall_friction == 0.2);
-  CHECK(m.contact.tangential == pdamp::TangentialModel::MindlinSpring);
-  CHECK(m.contact.normal == pdamp::NormalModel::HertzRestitution);
+  CHECK(m.contact.tangential_model == 3);
+  CHECK(m.contact.normal_model == 2);
   CHECK(m.contact.restitution == 0.6);
   REQUIRE(m.gravity);
   CHECK(m.gravity->acceleration.z() == -9.81);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "contact/contact_laws.h"
 #include "core/error.h"
 #include "deck/deck_reader.h"
 #include "model/model_summary.h"
@@ -177,7 +178,7 @@ TEST_CASE("temperature: the summary shows T, the values at T and the card values
   TempDir dir;
   const pdamp::Model m = read(deck(), dir);
   std::ostringstream out;
-  pdamp::write_model_summary(m, out);
+  pdamp::write_model_summary(m, pdamp::select_contact_laws(m).summary, out);
   const std::string s = out.str();
   INFO(s);
   CHECK_THAT(s, Contains("Temperature: T = 87.5"));

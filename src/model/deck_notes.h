@@ -1,0 +1,27 @@
+#pragma once
+// What the model keeps of the deck's text for the summary and the log: the parameters' final
+// values and the fields it read but does not use. The reader fills them in; the model never parses.
+#include <string>
+
+#include "core/source_location.h"
+
+namespace pdamp {
+
+/// A parameter's final value, as the model keeps it (for the log and for curve functions).
+struct ParameterValue {
+  std::string name;
+  char type = 'R';
+  double value = 0.0;
+  bool from_command_line = false;  // set by -D
+  SourceLocation where;
+};
+
+/// A field that the deck filled but pdamp ignores (for the log's note).
+struct IgnoredField {
+  std::string keyword;
+  std::string field;
+  std::string value;
+  SourceLocation where;
+};
+
+}  // namespace pdamp

@@ -1,0 +1,31 @@
+#include "solver/run_failures.h"
+
+#include <cmath>
+
+#include "core/text.h"
+
+namespace pdamp {
+
+std::string at_step(double time, long long steps, const std::string& message) {
+  return "t = " + format_real(time) + " (step " + std::to_string(steps) + "): " + message;
+}
+
+std::string not_finite_message(int node_id) {
+  return "particle " + std::to_string(node_id) +
+         " has a position that is not a number; likely cause: an unstable time step or a bad load";
+}
+
+std::string escape_message(int node_id, int cavity_id) {
+  return "particle " + std::to_string(node_id) + " left cavity " + std::to_string(cavity_id) +
+         "; likely cause: the time step is too large for its speed, or the wall is too soft (wall E)";
+}
+
+std::string overlap_message(int node_id, int partner_node, int cavity_id, double fraction, double limit) {
+  std::string who = "particle " + std::to_string(node_id);
+  who += partner_node >= 0 ? " and particle " + std::to_string(partner_node)
+                           : " and the wall of cavity " + std::to_string(cavity_id);
+  return who + " overlap by " + format_real(std::round(fraction * 1000) / 10) + " % of a radius (limit " +
+         format_real(limit * 100) + " %); likely cause: the time step is too large for the impact speed (set VMAX or DTINIT)";
+}
+
+}  // namespace pdamp
