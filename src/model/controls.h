@@ -12,7 +12,7 @@ struct Controls {
   long long end_cycle = 0;  // ENDCYC, 0 = no limit
   double fixed_time_step = 0.0;  // DTINIT, 0 = automatic
   double time_step_scale = 1.0;  // TSSFAC
-  double impact_speed = 0.0;     // VMAX for the Hertz contact time, 0 = estimate
+  double impact_speed = 0.0;     // VMAX for the contact time, 0 = estimate
   double skin = 0.0;             // neighbour-list skin, 0 = automatic
   SourceLocation termination_where;
 };

@@ -143,13 +143,13 @@ TimeStepChoice choose_time_step(const Model& m) {
       throw InputError(SourceLocation{m.deck_path, 1}, "CONTROL_TIMESTEP", "DTINIT",
                        "the automatic time step came out as " + format_significant(c.dt) +
                            "; give DTINIT, or VMAX in *CONTROL_PARTICLE");
-    c.governs = base == by_contact    ? "Hertz contact time"
+    c.governs = base == by_contact    ? "contact time"
                 : base == by_rayleigh ? "Rayleigh time"
                 : base == by_structure ? "structure"
                 : base == t_viscous    ? "viscous friction"
                                        : "end time";
     why << format_significant(c.dt) << " = TSSFAC " << format_significant(m.controls.time_step_scale) << " x ";
-    if (c.governs == "Hertz contact time")
+    if (c.governs == "contact time")
       why << "contact time " << format_significant(t_contact) << " / " << kStepsPerContact << " at impact speed "
           << format_significant(c.impact_speed) << (c.speed_estimated ? " (estimated; set VMAX in *CONTROL_PARTICLE)" : " (VMAX)");
     else if (c.governs == "Rayleigh time")

@@ -11,10 +11,10 @@ namespace pdamp {
 struct TimeStepChoice {
   double dt = 0.0;
   double rayleigh_time = 0.0;       ///< smallest over the particles (0: no particles)
-  double contact_time = 0.0;        ///< Hertz contact time at `impact_speed` (0: no particles)
+  double contact_time = 0.0;        ///< the normal law's contact time at `impact_speed` (0: no particles)
   double impact_speed = 0.0;
   bool speed_estimated = false;     ///< VMAX was 0 and the speed was estimated
-  std::string governs;              ///< "DTINIT", "Rayleigh time", "Hertz contact time" or "structure"
+  std::string governs;              ///< "DTINIT", "Rayleigh time", "contact time", "structure" or "viscous friction"
   std::string explanation;          ///< one line for the log
 };
 
