@@ -54,6 +54,73 @@ std::string default_output_dir(const std::string& deck) {
   return (p.parent_path() / p.stem()).string();
 }
 
+namespace {
+
+/// The restart file of --restart, checked against this model and restored into the solver; null
+/// for a fresh run.
+std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const std::string& fingerprint,
+                                             ExplicitSolver& solver) {
+  if (request.restart.empty()) return nullptr;
+  auto restart = std::make_unique<RestartData>(read_restart(request.restart));
+  if (restart->fingerprint != fingerprint)
+    throw InputError("--restart " + request.restart +
+                     ": written for a different model (particles, nodes, time step or output requests differ)");
+  solver.restore_state(restart->solver);
+  return restart;
+}
+
+/// The log's account of the run before its first step: the model, the laws, the step.
+void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver& solver, const TimeStepChoice& step,
+                   bool restarted) {
+  if (restarted) {
+    log.line("");
+    log.line("Restarted from " + request.restart + " at t = " + format_real(solver.time()) + " (step " +
+             std::to_string(solver.steps()) + ")");
+  }
+  std::ostringstream summary;
+  write_model_summary(solver.model(), solver.laws().summary, summary);
+  log.section("Model", summary.str());
+  std::string slots;
+  for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
+  log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
+  log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
+  log.line("Neighbour skin: " + format_real(solver.skin()) + "; threads: 1 (the solver runs serially)");
+}
+
+/// One writer per output the deck requests, continuing a restarted run's counts.
+void add_writers(OutputSchedule& schedule, const Model& model, const std::string& out_dir,
+                 const std::string& fingerprint, const RestartData* restart) {
+  const OutputRequests& o = model.outputs;
+  if (o.history_interval > 0 && !o.history_nodes.empty())
+    schedule.add(make_history_writer(model, out_dir + "/history.csv", resume_count(restart, "history")), "history");
+  if (o.energy_interval > 0)
+    schedule.add(make_energy_writer(model, out_dir + "/energy.csv", resume_count(restart, "energy")), "energy");
+  if (o.vtk_interval > 0) schedule.add(make_vtk_writer(model, out_dir, resume_count(restart, "vtk")), "vtk");
+  if (o.hdf5_interval > 0)
+    schedule.add(make_hdf5_writer(model, out_dir, PDAMP_VERSION, resume_count(restart, "hdf5")), "hdf5");
+  if (o.restart_interval > 0)
+    schedule.add(make_restart_writer(model, out_dir, schedule, fingerprint, std::max(0LL, resume_count(restart, "restart"))),
+                 "restart");
+  if (restart) schedule.restore(restart->schedule);
+}
+
+/// A stop signal arrived after a complete step: save it, close what was written, and stop.
+[[noreturn]] void stop_on_signal(int signal, ExplicitSolver& solver, OutputSchedule& schedule, RunLog& log,
+                                 Progress& progress, const std::string& out_dir, const std::string& fingerprint,
+                                 double wall_seconds) {
+  const std::string path = restart_path(out_dir, count_of(schedule.state(), "restart", 0));
+  write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
+  progress.finish();
+  schedule.close(RunEnd::Interrupted);
+  const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
+  const std::string when = "t = " + format_real(solver.time());
+  log.line("Stopped by " + name + " at " + when + " (step " + std::to_string(solver.steps()) + "); restart file " + path);
+  log.performance(solver, wall_seconds);
+  throw RunInterrupted("stopped by " + name + " at " + when + "; continue with --restart " + path, 128 + signal);
+}
+
+}  // namespace
+
 RunOutcome run_job(const RunRequest& request) {
   DeckOptions options;
   options.overrides = request.overrides;
@@ -61,14 +128,7 @@ RunOutcome run_job(const RunRequest& request) {
   const TimeStepChoice step = choose_time_step(model);
   ExplicitSolver solver(model, step);
   const std::string fingerprint = model_fingerprint(model, step.dt);
-  std::unique_ptr<RestartData> restart;
-  if (!request.restart.empty()) {
-    restart = std::make_unique<RestartData>(read_restart(request.restart));
-    if (restart->fingerprint != fingerprint)
-      throw InputError("--restart " + request.restart +
-                       ": written for a different model (particles, nodes, time step or output requests differ)");
-    solver.restore_state(restart->solver);
-  }
+  const std::unique_ptr<RestartData> restart = restore_restart(request, fingerprint, solver);
 
   // Only now, with the input sound, does anything reach the disk.
   RunOutcome outcome;
@@ -78,68 +138,29 @@ RunOutcome run_job(const RunRequest& request) {
   fs::create_directories(out_dir, ec);
   if (ec) throw RunError("cannot create the output folder " + out_dir + ": " + ec.message());
   RunLog log(out_dir + "/pdamp.log", restart != nullptr);
-  if (restart) {
-    log.line("");
-    log.line("Restarted from " + request.restart + " at t = " + format_real(solver.time()) + " (step " +
-             std::to_string(solver.steps()) + ")");
-  }
-  std::ostringstream summary;
-  write_model_summary(model, solver.laws().summary, summary);
-  log.section("Model", summary.str());
-  std::string slots;
-  for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
-  log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
-  log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
-  log.line("Neighbour skin: " + format_real(solver.skin()) + "; threads: 1 (the solver runs serially)");
+  log_run_setup(log, request, solver, step, restart != nullptr);
   write_sweep_table(model, out_dir + "/sweep.csv");
-
   OutputSchedule schedule;
-  if (model.outputs.history_interval > 0 && !model.outputs.history_nodes.empty())
-    schedule.add(make_history_writer(model, out_dir + "/history.csv", resume_count(restart.get(), "history")),
-                 "history");
-  if (model.outputs.energy_interval > 0)
-    schedule.add(make_energy_writer(model, out_dir + "/energy.csv", resume_count(restart.get(), "energy")), "energy");
-  if (model.outputs.vtk_interval > 0)
-    schedule.add(make_vtk_writer(model, out_dir, resume_count(restart.get(), "vtk")), "vtk");
-  if (model.outputs.hdf5_interval > 0)
-    schedule.add(make_hdf5_writer(model, out_dir, PDAMP_VERSION, resume_count(restart.get(), "hdf5")), "hdf5");
-  if (model.outputs.restart_interval > 0)
-    schedule.add(make_restart_writer(model, out_dir, schedule, fingerprint,
-                                     std::max(0LL, resume_count(restart.get(), "restart"))),
-                 "restart");
-  if (restart) schedule.restore(restart->schedule);
+  add_writers(schedule, model, out_dir, fingerprint, restart.get());
 
   Progress progress(
       model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
       request.terminal);
   const auto wall_start = std::chrono::steady_clock::now();
+  // The outputs between steps are the step's last phase in the log's performance table.
+  auto write_outputs = [&] {
+    solver.timer().start();
+    schedule.write_due(solver);
+    solver.timer().mark(Phase::Outputs);
+  };
   try {
-    // The outputs between steps are the step's last phase in the log's performance table.
-    auto write_outputs = [&] {
-      solver.timer().start();
-      schedule.write_due(solver);
-      solver.timer().mark(Phase::Outputs);
-    };
     if (!restart) write_outputs();
     while (!solver.finished()) {
       solver.step();
       write_outputs();
       progress.update(solver.time(), solver.steps());
-      if (const int signal = stop_requested()) {
-        // The step is complete: save it, close what was written, and stop.
-        const long long index = count_of(schedule.state(), "restart", 0);
-        const std::string path = restart_path(out_dir, index);
-        write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
-        progress.finish();
-        schedule.close(RunEnd::Interrupted);
-        const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
-        log.line("Stopped by " + name + " at t = " + format_real(solver.time()) + " (step " +
-                 std::to_string(solver.steps()) + "); restart file " + path);
-        log.performance(solver, seconds_since(wall_start));
-        throw RunInterrupted(
-            "stopped by " + name + " at t = " + format_real(solver.time()) + "; continue with --restart " + path,
-            128 + signal);
-      }
+      if (const int signal = stop_requested())
+        stop_on_signal(signal, solver, schedule, log, progress, out_dir, fingerprint, seconds_since(wall_start));
     }
     progress.finish();
     schedule.finish(solver);

@@ -10,6 +10,7 @@
 // size checks, restart files, messages between processes) goes through that list, so a new field
 // is one line. Fields are std::vector (one entry per particle, node, ...) or single values.
 #include <cstddef>
+#include <cstring>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -64,6 +65,47 @@ std::string field_of_other_size(const State& s, size_t n) {
       if (name.empty() && field.size() != n) name = field_name;
   });
   return name;
+}
+
+/// The bytes of one plain value: a number, or a Vec3's three doubles.
+template <class T>
+auto* plain_data(T& value) {
+  if constexpr (std::is_same_v<std::remove_const_t<T>, Vec3>) {
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 is its three doubles");
+    return value.data();
+  } else {
+    static_assert(std::is_trivially_copyable_v<T>, "a packed field must be plain data");
+    return &value;
+  }
+}
+
+/// Entry k of every per-entry field appended to `bytes`, field after field, as raw bytes: one
+/// particle (or node) in a message to another process. unpack_entry reads it back.
+template <class State>
+void pack_entry(const State& s, size_t k, std::vector<unsigned char>& bytes) {
+  State::fields(s, [&](const char*, const auto& field) {
+    using Field = std::decay_t<decltype(field)>;
+    if constexpr (is_vector<Field>::value) {
+      const auto* p = reinterpret_cast<const unsigned char*>(plain_data(field[k]));
+      bytes.insert(bytes.end(), p, p + sizeof(field[k]));
+    }
+  });
+}
+
+/// Appends one entry to every per-entry field from `bytes` at `at` (advanced past it), as
+/// pack_entry wrote it.
+template <class State>
+void unpack_entry(State& s, const std::vector<unsigned char>& bytes, size_t& at) {
+  State::fields(s, [&](const char*, auto& field) {
+    using Field = std::decay_t<decltype(field)>;
+    if constexpr (is_vector<Field>::value) {
+      using T = typename Field::value_type;
+      T value = zero_value<T>();
+      std::memcpy(plain_data(value), bytes.data() + at, sizeof(T));
+      at += sizeof(T);
+      field.push_back(value);
+    }
+  });
 }
 
 }  // namespace pdamp

@@ -82,88 +82,108 @@ double estimate_impact_speed(const Model& m) {
   return speed;
 }
 
+/// The time scales a step must resolve (infinity where there is none).
+struct TimeScales {
+  double rayleigh = INFINITY;   ///< Rayleigh wave across the smallest sphere of each material
+  double contact = INFINITY;    ///< the normal law's shortest impact at the impact speed
+  double structure = INFINITY;  ///< period of the stiffest spring-mass pair
+  double tangential = INFINITY; ///< the tangential law's own limit (viscous friction, TMODEL 2)
+};
+
+TimeScales time_scales(const Model& m, double impact_speed) {
+  TimeScales t;
+  const ContactLaws laws = select_contact_laws(m);
+  const MaterialTable table = build_material_table(m, laws, 1.0);
+  for (const ParticleSphere& p : m.particles) {  // generated ones included
+    const Material& mat = m.part_material(p.part);
+    t.rayleigh = std::min(t.rayleigh, rayleigh_time(p.radius, mat.density, mat.youngs_modulus, mat.poisson_ratio));
+    if (impact_speed <= 0.0) continue;
+    const double mass = sphere_mass(mat.density, p.radius);
+    const int a = table.index_of(mat.id);
+    // Against an equal sphere, and against each wall material.
+    const MaterialPair& pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)];
+    t.contact = std::min(t.contact, laws.contact_time(mass / 2, p.radius / 2, pp, impact_speed));
+    for (const Cavity& cav : m.cavities) {
+      const int w = table.index_of(m.part(cav.wall_part)->material);
+      const MaterialPair& pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)];
+      t.contact = std::min(t.contact, laws.contact_time(mass, p.radius, pw, impact_speed));
+    }
+  }
+  for (const SpringElement& s : m.springs) {
+    double mass = m.node_mass(s.node1);
+    if (s.node2) mass = std::min(mass, m.node_mass(s.node2));
+    if (s.stiffness > 0.0 && mass > 0.0) t.structure = std::min(t.structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
+  }
+  t.tangential = laws.step_limit(m);
+  return t;
+}
+
+/// TSSFAC times the smallest of the fractions of the time scales; `c.governs` names which.
+void automatic_step(const Model& m, const TimeScales& t, TimeStepChoice& c) {
+  const double by_rayleigh = kRayleighFraction * t.rayleigh;
+  const double by_contact = t.contact / kStepsPerContact;
+  const double by_structure = t.structure / 200.0;  // 200 steps per period of the fastest structural mode
+  double base = std::min({by_rayleigh, by_contact, by_structure, t.tangential});
+  if (!std::isfinite(base)) base = m.controls.end_time / 1000.0;
+  c.dt = m.controls.time_step_scale * base;
+  if (!(c.dt > 0.0) || !std::isfinite(c.dt))
+    throw InputError(SourceLocation{m.deck_path, 1}, "CONTROL_TIMESTEP", "DTINIT",
+                     "the automatic time step came out as " + format_significant(c.dt) +
+                         "; give DTINIT, or VMAX in *CONTROL_PARTICLE");
+  c.governs = base == by_contact     ? "contact time"
+              : base == by_rayleigh  ? "Rayleigh time"
+              : base == by_structure ? "structure"
+              : base == t.tangential ? "viscous friction"
+                                     : "end time";
+}
+
+/// One line for the log: the step and what set it.
+std::string explain(const Model& m, const TimeScales& t, const TimeStepChoice& c) {
+  std::ostringstream why;
+  if (c.governs == "DTINIT") {
+    why << format_significant(c.dt) << ", fixed by DTINIT";
+    if (c.dt > t.tangential)
+      why << "; warning: above the limit of the viscous friction GAMT (" << format_significant(t.tangential)
+          << "), which may then chatter";
+    return why.str();
+  }
+  why << format_significant(c.dt) << " = TSSFAC " << format_significant(m.controls.time_step_scale) << " x ";
+  if (c.governs == "contact time")
+    why << "contact time " << format_significant(t.contact) << " / " << kStepsPerContact << " at impact speed "
+        << format_significant(c.impact_speed)
+        << (c.speed_estimated ? " (estimated; set VMAX in *CONTROL_PARTICLE)" : " (VMAX)");
+  else if (c.governs == "Rayleigh time")
+    why << kRayleighFraction << " x Rayleigh time " << format_significant(t.rayleigh);
+  else if (c.governs == "structure")
+    why << "structural period " << format_significant(t.structure) << " / 200";
+  else if (c.governs == "viscous friction")
+    why << "the limit of the viscous friction GAMT, m / (7 GAMT), below which it does not overshoot";
+  else
+    why << "end time / 1000 (nothing else sets a time scale)";
+  if (c.governs != "Rayleigh time" && std::isfinite(t.rayleigh))
+    why << "; Rayleigh time " << format_significant(t.rayleigh);
+  return why.str();
+}
+
 }  // namespace
 
 TimeStepChoice choose_time_step(const Model& m) {
   TimeStepChoice c;
-  // The smallest particle of each material governs both characteristic times.
-  const ContactLaws laws = select_contact_laws(m);
-  const MaterialTable table = build_material_table(m, laws, 1.0);
-  double t_rayleigh = INFINITY, t_contact = INFINITY;
   c.impact_speed = m.controls.impact_speed;
   if (c.impact_speed <= 0.0) {
     c.impact_speed = estimate_impact_speed(m);
     c.speed_estimated = true;
   }
-  auto consider = [&](int part_id, double radius) {
-    const Material& mat = m.part_material(part_id);
-    t_rayleigh = std::min(t_rayleigh, rayleigh_time(radius, mat.density, mat.youngs_modulus, mat.poisson_ratio));
-    if (c.impact_speed <= 0.0) return;
-    const double mass = sphere_mass(mat.density, radius);
-    const int a = table.index_of(mat.id);
-    // Against an equal sphere, and against each wall material.
-    const MaterialPair& pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)];
-    t_contact = std::min(t_contact, laws.contact_time(mass / 2, radius / 2, pp, c.impact_speed));
-    for (const Cavity& cav : m.cavities) {
-      const int w = table.index_of(m.part(cav.wall_part)->material);
-      const MaterialPair& pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)];
-      t_contact = std::min(t_contact, laws.contact_time(mass, radius, pw, c.impact_speed));
-    }
-  };
-  for (const ParticleSphere& p : m.particles) consider(p.part, p.radius);  // generated ones included
-
-  // The structure alone: a stable, accurate step for its stiffest spring-mass pair.
-  double t_structure = INFINITY;
-  for (const SpringElement& s : m.springs) {
-    double mass = m.node_mass(s.node1);
-    if (s.node2) mass = std::min(mass, m.node_mass(s.node2));
-    if (s.stiffness > 0.0 && mass > 0.0) t_structure = std::min(t_structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
-  }
-  // An explicit tangential law may limit the step (viscous friction, TMODEL 2).
-  const double t_viscous = laws.step_limit(m);
-  c.rayleigh_time = std::isfinite(t_rayleigh) ? t_rayleigh : 0.0;
-  c.contact_time = std::isfinite(t_contact) ? t_contact : 0.0;
-
-  std::ostringstream why;
+  const TimeScales t = time_scales(m, c.impact_speed);
+  c.rayleigh_time = std::isfinite(t.rayleigh) ? t.rayleigh : 0.0;
+  c.contact_time = std::isfinite(t.contact) ? t.contact : 0.0;
   if (m.controls.fixed_time_step > 0.0) {
     c.dt = m.controls.fixed_time_step;
     c.governs = "DTINIT";
-    why << format_significant(c.dt) << ", fixed by DTINIT";
-    if (c.dt > t_viscous)
-      why << "; warning: above the limit of the viscous friction GAMT (" << format_significant(t_viscous)
-          << "), which may then chatter";
   } else {
-    const double by_rayleigh = kRayleighFraction * t_rayleigh;
-    const double by_contact = t_contact / kStepsPerContact;
-    const double by_structure = t_structure / 200.0;  // 200 steps per period of the fastest structural mode
-    double base = std::min({by_rayleigh, by_contact, by_structure, t_viscous});
-    if (!std::isfinite(base)) base = m.controls.end_time / 1000.0;
-    c.dt = m.controls.time_step_scale * base;
-    if (!(c.dt > 0.0) || !std::isfinite(c.dt))
-      throw InputError(SourceLocation{m.deck_path, 1}, "CONTROL_TIMESTEP", "DTINIT",
-                       "the automatic time step came out as " + format_significant(c.dt) +
-                           "; give DTINIT, or VMAX in *CONTROL_PARTICLE");
-    c.governs = base == by_contact    ? "contact time"
-                : base == by_rayleigh ? "Rayleigh time"
-                : base == by_structure ? "structure"
-                : base == t_viscous    ? "viscous friction"
-                                       : "end time";
-    why << format_significant(c.dt) << " = TSSFAC " << format_significant(m.controls.time_step_scale) << " x ";
-    if (c.governs == "contact time")
-      why << "contact time " << format_significant(t_contact) << " / " << kStepsPerContact << " at impact speed "
-          << format_significant(c.impact_speed) << (c.speed_estimated ? " (estimated; set VMAX in *CONTROL_PARTICLE)" : " (VMAX)");
-    else if (c.governs == "Rayleigh time")
-      why << kRayleighFraction << " x Rayleigh time " << format_significant(t_rayleigh);
-    else if (c.governs == "structure")
-      why << "structural period " << format_significant(t_structure) << " / 200";
-    else if (c.governs == "viscous friction")
-      why << "the limit of the viscous friction GAMT, m / (7 GAMT), below which it does not overshoot";
-    else
-      why << "end time / 1000 (nothing else sets a time scale)";
-    if (c.governs != "Rayleigh time" && std::isfinite(t_rayleigh))
-      why << "; Rayleigh time " << format_significant(t_rayleigh);
+    automatic_step(m, t, c);
   }
-  c.explanation = why.str();
+  c.explanation = explain(m, t, c);
   return c;
 }
 
