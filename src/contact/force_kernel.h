@@ -13,7 +13,7 @@
 #include "contact/contact_store.h"
 #include "contact/laws/contact_input.h"
 #include "contact/laws/material_pair.h"
-#include "contact/neighbor_lists.h"
+#include "contact/neighbour_lists.h"
 #include "contact/walls.h"
 #include "state/particle_state.h"
 

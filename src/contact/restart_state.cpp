@@ -1,6 +1,6 @@
-// Restart support of the contact side: ContactStore and NeighborLists state (their state structs sit beside them).
+// Restart support of the contact side: ContactStore and NeighbourLists state (their state structs sit beside them).
 #include "contact/contact_store.h"
-#include "contact/neighbor_lists.h"
+#include "contact/neighbour_lists.h"
 
 #include "core/error.h"
 
@@ -22,14 +22,14 @@ void ContactStore::restore_state(const ContactStoreState& s) {
   free_ = s.free;
 }
 
-void NeighborLists::save_state(NeighborListsState& s) const {
+void NeighbourLists::save_state(NeighbourListsState& s) const {
   s.pairs = pairs;
   s.walls = walls;
   s.offset_at_build = offset_at_build_;
   s.builds = builds_;
 }
 
-void NeighborLists::restore_state(const NeighborListsState& s) {
+void NeighbourLists::restore_state(const NeighbourListsState& s) {
   pairs = s.pairs;
   walls = s.walls;
   offset_at_build_ = s.offset_at_build;

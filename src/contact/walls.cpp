@@ -36,15 +36,15 @@ std::vector<WallPrimitive> build_walls(const Model& model, const std::vector<int
       case CavityKind::Cylinder: {
         WallPrimitive side = base;
         side.kind = WallKind::CylinderInside;
-        side.point = cav.center;
+        side.point = cav.centre;
         side.normal = cav.axis;
         side.radius = cav.diameter / 2;
         side.half_length = cav.length / 2;
         walls.push_back(side);
         WallPrimitive bottom = base, top = base;
-        bottom.point = cav.center - cav.axis * (cav.length / 2);
+        bottom.point = cav.centre - cav.axis * (cav.length / 2);
         bottom.normal = cav.axis;
-        top.point = cav.center + cav.axis * (cav.length / 2);
+        top.point = cav.centre + cav.axis * (cav.length / 2);
         top.normal = -cav.axis;
         walls.push_back(bottom);
         walls.push_back(top);

@@ -100,7 +100,7 @@ class SurfaceBuilder {
     id_ = cavity.id;
     switch (cavity.kind) {
       case CavityKind::Box: add_box(cavity.box_min + offset, cavity.box_max + offset); break;
-      case CavityKind::Cylinder: add_cylinder(cavity, cavity.center + offset); break;
+      case CavityKind::Cylinder: add_cylinder(cavity, cavity.centre + offset); break;
       case CavityKind::Shell:
         for (const auto& tri : cavity.triangles)
           cell({point(tri[0] + offset), point(tri[1] + offset), point(tri[2] + offset)});
@@ -136,7 +136,7 @@ class SurfaceBuilder {
     cell({c[4], c[5], c[6], c[7]});  // z+
   }
 
-  void add_cylinder(const Cavity& cav, const Vec3& center) {
+  void add_cylinder(const Cavity& cav, const Vec3& centre) {
     const Vec3 a = cav.axis.normalized();
     // e1, e2, a right-handed: quads ordered (+theta, +axis) then face outwards (e_theta x a = e_r).
     const Vec3 e1 = (std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(a).normalized();
@@ -149,13 +149,13 @@ class SurfaceBuilder {
       const double s = -half + cav.length * k / rows;
       for (int i = 0; i < n; ++i) {
         const double th = 2.0 * kPi * i / n;
-        ring[static_cast<size_t>(k * n + i)] = point(center + s * a + r * (std::cos(th) * e1 + std::sin(th) * e2));
+        ring[static_cast<size_t>(k * n + i)] = point(centre + s * a + r * (std::cos(th) * e1 + std::sin(th) * e2));
       }
     }
     auto at = [&](int k, int i) { return ring[static_cast<size_t>(k * n + (i % n))]; };
     for (int k = 0; k < rows; ++k)
       for (int i = 0; i < n; ++i) cell({at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i)});
-    const vtkIdType bottom = point(center - half * a), top = point(center + half * a);
+    const vtkIdType bottom = point(centre - half * a), top = point(centre + half * a);
     for (int i = 0; i < n; ++i) {
       cell({bottom, at(0, i + 1), at(0, i)});      // normal -a
       cell({top, at(rows, i), at(rows, i + 1)});  // normal +a

@@ -72,7 +72,7 @@ double Cavity::smallest_inner_dimension() const {
 bool Cavity::holds_sphere(const Vec3& p, double radius, double tolerance) const {
   switch (kind) {
     case CavityKind::Cylinder: {
-      const Vec3 d = p - center;
+      const Vec3 d = p - centre;
       const double axial = d.dot(axis);
       const double radial = (d - axial * axis).norm();
       return std::abs(axial) + radius <= length / 2 + tolerance && radial + radius <= diameter / 2 + tolerance;

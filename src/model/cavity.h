@@ -24,8 +24,8 @@ struct Cavity {
   CavityKind kind = CavityKind::Box;
   int master_node = 0;
   int wall_part = 0;
-  Vec3 center = Vec3::Zero();  ///< cylinder: centre of the axis; box: its centre; shell: the facets' centroid
-  // Cylinder: closed at both ends, centred on `center`, unit `axis`.
+  Vec3 centre = Vec3::Zero();  ///< cylinder: centre of the axis; box: its centre; shell: the facets' centroid
+  // Cylinder: closed at both ends, centred on `centre`, unit `axis`.
   Vec3 axis = Vec3::UnitZ();
   double diameter = 0.0;
   double length = 0.0;

@@ -83,7 +83,7 @@ void write_cavities(const Model& m, const UnitText& u, std::ostream& out) {
   for (const Cavity& c : m.cavities) {
     out << "  cavity " << c.id << ": " << c.kind_name();
     if (c.kind == CavityKind::Cylinder)
-      out << " D " << u.length(c.diameter) << " x L " << u.length(c.length) << ", centre " << vec_text(c.center)
+      out << " D " << u.length(c.diameter) << " x L " << u.length(c.length) << ", centre " << vec_text(c.centre)
           << ", axis " << vec_text(c.axis);
     else if (c.kind == CavityKind::Box)
       out << " " << vec_text(c.box_min) << " to " << vec_text(c.box_max);

@@ -134,8 +134,8 @@ void validate_cavities(Model& m) {
     if (!m.part(c.wall_part)) fail(c.where, keyword, "PID", id_text("part", c.wall_part) + " is not defined");
     if (c.kind == CavityKind::Shell) {
       build_shell_facets(m, c);
-      c.center = Vec3::Zero();
-      for (const auto& t : c.triangles) c.center += (t[0] + t[1] + t[2]) / (3.0 * static_cast<double>(c.triangles.size()));
+      c.centre = Vec3::Zero();
+      for (const auto& t : c.triangles) c.centre += (t[0] + t[1] + t[2]) / (3.0 * static_cast<double>(c.triangles.size()));
     }
   }
 }

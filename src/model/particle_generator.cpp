@@ -33,7 +33,7 @@ Bounds3 cavity_bounds(const Cavity& c) {
       Vec3 half;
       for (int i = 0; i < 3; ++i)
         half[i] = c.length / 2 * std::abs(a[i]) + c.diameter / 2 * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
-      return {c.center - half, c.center + half};
+      return {c.centre - half, c.centre + half};
     }
     case CavityKind::Shell: {
       Bounds3 b{c.triangles.empty() ? Vec3::Zero() : c.triangles[0][0],
@@ -162,7 +162,7 @@ class CentreSampler {
         const double y = rng.uniform(-radius, radius);
         if (std::fma(x, x, y * y) > radius * radius) return false;
         for (int i = 0; i < 3; ++i)  // centre + t a + x u + y v, with fixed roundings (see the constructor)
-          p[i] = std::fma(y, v_[i], std::fma(x, u_[i], std::fma(t, axis_[i], cavity_.center[i])));
+          p[i] = std::fma(y, v_[i], std::fma(x, u_[i], std::fma(t, axis_[i], cavity_.centre[i])));
         return true;
       }
     }

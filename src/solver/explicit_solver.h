@@ -9,7 +9,7 @@
 #include "contact/contact_laws.h"
 #include "contact/contact_store.h"
 #include "contact/material_table.h"
-#include "contact/neighbor_lists.h"
+#include "contact/neighbour_lists.h"
 #include "contact/walls.h"
 #include "model/model.h"
 #include "solver/body_loads.h"
@@ -82,7 +82,7 @@ class ExplicitSolver final : public RunView {
   std::vector<int> cavity_master_;  ///< structural node index of each cavity's master node
   std::vector<Vec3> cavity_offset_, cavity_velocity_, cavity_force_;
   std::vector<Vec3> reaction_;
-  NeighborLists lists_;
+  NeighbourLists lists_;
   ContactStore store_;
   ContactWork work_;
   ContactWatch watch_;

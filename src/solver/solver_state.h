@@ -7,7 +7,7 @@
 
 #include "contact/contact_store.h"
 #include "contact/force_kernel.h"
-#include "contact/neighbor_lists.h"
+#include "contact/neighbour_lists.h"
 #include "core/field_list.h"
 #include "core/vec3.h"
 #include "state/particle_state.h"
@@ -61,7 +61,7 @@ struct SolverState {
   ParticleState particles;            ///< every field, in the current (reordered) particle order
   StructureState structure;
   CavityState cavities;
-  NeighborListsState lists;
+  NeighbourListsState lists;
   ContactStoreState store;
 
   /// The run's own values; the parts above list theirs.

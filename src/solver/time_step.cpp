@@ -32,7 +32,7 @@ double estimate_impact_speed(const Model& m) {
       for (const auto& t : c.triangles) size = std::max(size, (t[0] - c.triangles[0][0]).norm());
     double a = accel;
     if (m.centrifugal) {
-      const Vec3 d = c.center - m.centrifugal->point;
+      const Vec3 d = c.centre - m.centrifugal->point;
       a += m.centrifugal->omega * m.centrifugal->omega * (d - d.dot(m.centrifugal->axis) * m.centrifugal->axis).norm();
     }
     speed = std::max(speed, std::sqrt(2.0 * a * size));

@@ -39,7 +39,7 @@ KeywordSpec cavity_cylinder_keyword() {
       cav.kind = CavityKind::Cylinder;
       cav.master_node = c.integer("NID");
       cav.wall_part = c.integer("PID");
-      cav.center = read_vec3(c, "XC", "YC", "ZC");
+      cav.centre = read_vec3(c, "XC", "YC", "ZC");
       const Vec3 axis = read_vec3(c, "AX", "AY", "AZ");
       if (axis.norm() == 0.0) c.fail("AX", "the axis (AX, AY, AZ) must not be zero");
       cav.axis = axis.normalized();
@@ -68,7 +68,7 @@ KeywordSpec cavity_box_keyword() {
       cav.wall_part = c.integer("PID");
       cav.box_min = read_vec3(c, "XMIN", "YMIN", "ZMIN");
       cav.box_max = read_vec3(c, "XMAX", "YMAX", "ZMAX");
-      cav.center = 0.5 * (cav.box_min + cav.box_max);
+      cav.centre = 0.5 * (cav.box_min + cav.box_max);
       for (int d = 0; d < 3; ++d)
         if (cav.box_max[d] <= cav.box_min[d])
           c.fail(std::string(1, "XYZ"[d]) + "MAX", "must be greater than " + std::string(1, "XYZ"[d]) + "MIN (" +

@@ -38,7 +38,7 @@ Cavity cylinder_cavity(int id, const Vec3& centre, const Vec3& axis, double diam
   Cavity c;
   c.id = id;
   c.kind = CavityKind::Cylinder;
-  c.center = centre;
+  c.centre = centre;
   c.axis = axis.normalized();
   c.diameter = diameter;
   c.length = length;

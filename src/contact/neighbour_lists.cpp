@@ -1,4 +1,4 @@
-#include "contact/neighbor_lists.h"
+#include "contact/neighbour_lists.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,17 +54,17 @@ struct CellGrid {
 
 }  // namespace
 
-std::uint64_t NeighborLists::pair_key(int node_a, int node_b) {
+std::uint64_t NeighbourLists::pair_key(int node_a, int node_b) {
   const auto lo = static_cast<std::uint64_t>(std::min(node_a, node_b));
   const auto hi = static_cast<std::uint64_t>(std::max(node_a, node_b));
   return (lo << 32) | hi;
 }
 
-std::uint64_t NeighborLists::wall_key(int node, int wall) {
+std::uint64_t NeighbourLists::wall_key(int node, int wall) {
   return (static_cast<std::uint64_t>(node) << 32) | (0x80000000ULL + static_cast<std::uint64_t>(wall));
 }
 
-void NeighborLists::build(ParticleState& p, const std::vector<WallPrimitive>& wall_primitives,
+void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& wall_primitives,
                           const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store) {
   // Remember where every active contact's history is, by node ids.
   std::unordered_map<std::uint64_t, int> carried;
@@ -140,7 +140,7 @@ void NeighborLists::build(ParticleState& p, const std::vector<WallPrimitive>& wa
   ++builds_;
 }
 
-bool NeighborLists::needs_rebuild(const std::vector<Vec3>& cavity_offset, double skin, double particle_move) const {
+bool NeighbourLists::needs_rebuild(const std::vector<Vec3>& cavity_offset, double skin, double particle_move) const {
   if (2.0 * particle_move > skin) return true;
   double wall_move = 0.0;
   for (size_t c = 0; c < cavity_offset.size(); ++c)

@@ -27,7 +27,7 @@ struct WallEntry {
 };
 
 /// Neighbour lists with their history slots, the walls' build offsets and the build count.
-struct NeighborListsState {
+struct NeighbourListsState {
   std::vector<PairEntry> pairs;
   std::vector<WallEntry> walls;
   std::vector<Vec3> offset_at_build;
@@ -42,7 +42,7 @@ struct NeighborListsState {
   }
 };
 
-class NeighborLists {
+class NeighbourLists {
  public:
   std::vector<PairEntry> pairs;
   std::vector<WallEntry> walls;
@@ -60,8 +60,8 @@ class NeighborLists {
   long long builds() const { return builds_; }
 
   /// Restart support (solver/solver_state.h): the lists, build offsets and build count, and back.
-  void save_state(NeighborListsState& s) const;
-  void restore_state(const NeighborListsState& s);
+  void save_state(NeighbourListsState& s) const;
+  void restore_state(const NeighbourListsState& s);
 
   /// A key naming a contact independently of particle order.
   static std::uint64_t pair_key(int node_a, int node_b);
