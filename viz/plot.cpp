@@ -15,6 +15,7 @@
 #include <vtkRect.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -349,11 +350,8 @@ void write_png(vtkRenderWindow* window, const std::string& path) {
   write_png_file(png, path, "plot");
 }
 
-}  // namespace
-
-PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
-  const auto start = Clock::now();
-  // Everything is checked before an X server or a window is started.
+/// The spec's size, series and ranges (the series' points are checked by finite_points).
+void check_spec(const PlotSpec& spec, const std::string& png_path) {
   if (png_path.empty()) throw InputError("plot: no PNG file name");
   if (spec.width < 16 || spec.width > 16384 || spec.height < 16 || spec.height > 16384)
     throw InputError("plot: the size must be 16 to 16384 pixels each way, not " + std::to_string(spec.width) + "x" +
@@ -362,22 +360,33 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
     throw InputError("plot: no series to draw" + (spec.title.empty() ? "" : " in '" + spec.title + "'"));
   check_range(spec.x_range, spec.log_x, "x");
   check_range(spec.y_range, spec.log_y, "y");
-  PlotReport report;
+}
+
+void check_colour(const PlotSeries& s, size_t k) {
+  if (!s.colour) return;
+  for (double c : *s.colour)
+    if (!(c >= 0.0 && c <= 1.0)) throw InputError("plot: " + name_of(s, k) + ": colour components must be in [0, 1]");
+}
+
+/// Each series' finite points, checked; counts the points given into `report`.
+std::vector<Points> checked_points(const PlotSpec& spec, PlotReport& report) {
   std::vector<Points> data;
   for (size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
-    if (s.colour)
-      for (double c : *s.colour)
-        if (!(c >= 0.0 && c <= 1.0))
-          throw InputError("plot: " + name_of(s, k) + ": colour components must be in [0, 1]");
+    check_colour(s, k);
     report.points_given += s.x.size();
     data.push_back(finite_points(s, k, spec));
   }
+  return data;
+}
+
+void check_folder(const std::string& png_path) {
   const fs::path parent = fs::absolute(png_path).parent_path();
   if (!fs::is_directory(parent)) throw RunError("plot: cannot write " + png_path + ": no folder " + parent.string());
+}
 
-  const Span xs = axis_span(spec.x_range, data, spec.log_x, true);
-  const Span ys = axis_span(spec.y_range, data, spec.log_y, false);
+/// Thins the series with more than kDecimateAbove points (see plot.h) to half-pixel resolution.
+void decimate(std::vector<Points>& data, const PlotSpec& spec, Span xs, Span ys) {
   const int columns = 2 * spec.width, rows = 2 * spec.height;
   for (size_t k = 0; k < data.size(); ++k) {
     if (data[k].x.size() <= kDecimateAbove) continue;
@@ -386,28 +395,30 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
     else if (monotonic(data[k].x))
       data[k] = decimate_line(data[k], xs, spec.log_x, columns);
   }
-  for (const Points& p : data) report.points_drawn += p.x.size();
+}
 
-  HeadlessDisplay display(spec.width, spec.height);  // before any VTK window exists
-  report.started_xvfb = display.started_xvfb();
-  const auto draw = Clock::now();
-  // Sizes (fonts, lines, markers) are for 1200x800, scaled with the image but never below half.
-  const double scale = std::max(0.5, std::min(spec.width / 1200.0, spec.height / 800.0));
-
-  // What vtkContextView does, less its interactor (never used off-screen).
+/// What vtkContextView does, less its interactor (never used off-screen): an off-screen window
+/// whose scene holds one chart.
+struct ChartWindow {
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(spec.width, spec.height);
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  window->AddRenderer(renderer);
   vtkNew<vtkContextActor> actor;
-  renderer->AddActor(actor);
-  actor->GetScene()->SetRenderer(renderer);
-
   vtkNew<vtkChartXY> chart;
-  actor->GetScene()->AddItem(chart);
+
+  ChartWindow(int width, int height) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(width, height);
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    window->AddRenderer(renderer);
+    renderer->AddActor(actor);
+    actor->GetScene()->SetRenderer(renderer);
+    actor->GetScene()->AddItem(chart);
+  }
+};
+
+/// The chart's size, title and axes.
+void set_up_chart(vtkChartXY* chart, const PlotSpec& spec, Span xs, Span ys, double scale) {
   // A margin above the title (vtkChartXY sets it against the top edge).
   chart->SetAutoSize(false);
   chart->SetSize(
@@ -418,43 +429,50 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
   // about 85% of the width and 80% of the height.
   set_up_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_label, spec.log_x, xs, scale, 0.85 * spec.width, 110.0);
   set_up_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label, spec.log_y, ys, scale, 0.80 * spec.height, 60.0);
+}
 
-  for (size_t k = 0; k < spec.series.size(); ++k) {
-    const PlotSeries& s = spec.series[k];
-    const Points& p = data[k];
-    vtkNew<vtkTable> table;
-    vtkNew<vtkDoubleArray> x, y;
-    x->SetName("x");  // the label goes to the plot: a column named like the other breaks SetInputData
-    y->SetName("y");
-    x->SetNumberOfTuples(static_cast<vtkIdType>(p.x.size()));
-    y->SetNumberOfTuples(static_cast<vtkIdType>(p.y.size()));
-    for (size_t i = 0; i < p.x.size(); ++i) {
-      x->SetValue(static_cast<vtkIdType>(i), p.x[i]);
-      y->SetValue(static_cast<vtkIdType>(i), p.y[i]);
-    }
-    table->AddColumn(x);
-    table->AddColumn(y);
-
-    const bool points_only = s.style == PlotSeries::Style::Points;
-    vtkPlot* plot = chart->AddPlot(points_only ? vtkChart::POINTS : vtkChart::LINE);
-    plot->SetInputData(table, 0, 1);
-    plot->SetLabel(s.label);
-    plot->SetLegendVisibility(!s.label.empty());
-    unsigned char rgb[3];
-    if (s.colour)
-      for (int c = 0; c < 3; ++c) rgb[c] = static_cast<unsigned char>(std::lround(255.0 * (*s.colour)[c]));
-    else
-      std::copy(kPalette[k % kPaletteSize], kPalette[k % kPaletteSize] + 3, rgb);
-    plot->SetColor(rgb[0], rgb[1], rgb[2], 255);
-    plot->SetWidth(static_cast<float>((points_only ? 1.0 : 2.5) * scale));
-    if (!points_only && s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
-    auto* marks = vtkPlotPoints::SafeDownCast(plot);  // vtkPlotLine is one too
-    if (marks && s.style != PlotSeries::Style::Line) {
-      marks->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-      marks->SetMarkerSize(static_cast<float>(9.0 * scale));
-    }
+/// The points as a table of two columns, x and y.
+vtkSmartPointer<vtkTable> xy_table(const Points& p) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> x, y;
+  x->SetName("x");  // the label goes to the plot: a column named like the other breaks SetInputData
+  y->SetName("y");
+  x->SetNumberOfTuples(static_cast<vtkIdType>(p.x.size()));
+  y->SetNumberOfTuples(static_cast<vtkIdType>(p.y.size()));
+  for (size_t i = 0; i < p.x.size(); ++i) {
+    x->SetValue(static_cast<vtkIdType>(i), p.x[i]);
+    y->SetValue(static_cast<vtkIdType>(i), p.y[i]);
   }
+  table->AddColumn(x);
+  table->AddColumn(y);
+  return table;
+}
 
+/// Series k's points on the chart, in its style and colour (the palette's k-th unless it has its own).
+void add_series(vtkChartXY* chart, const PlotSeries& s, size_t k, const Points& p, double scale) {
+  const vtkSmartPointer<vtkTable> table = xy_table(p);
+  const bool points_only = s.style == PlotSeries::Style::Points;
+  vtkPlot* plot = chart->AddPlot(points_only ? vtkChart::POINTS : vtkChart::LINE);
+  plot->SetInputData(table, 0, 1);
+  plot->SetLabel(s.label);
+  plot->SetLegendVisibility(!s.label.empty());
+  unsigned char rgb[3];
+  if (s.colour)
+    for (int c = 0; c < 3; ++c) rgb[c] = static_cast<unsigned char>(std::lround(255.0 * (*s.colour)[c]));
+  else
+    std::copy(kPalette[k % kPaletteSize], kPalette[k % kPaletteSize] + 3, rgb);
+  plot->SetColor(rgb[0], rgb[1], rgb[2], 255);
+  plot->SetWidth(static_cast<float>((points_only ? 1.0 : 2.5) * scale));
+  if (!points_only && s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  auto* marks = vtkPlotPoints::SafeDownCast(plot);  // vtkPlotLine is one too
+  if (marks && s.style != PlotSeries::Style::Line) {
+    marks->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    marks->SetMarkerSize(static_cast<float>(9.0 * scale));
+  }
+}
+
+/// The legend (shown for more than one series) in the spec's corner.
+void set_up_legend(vtkChartXY* chart, const PlotSpec& spec, double scale) {
   chart->SetShowLegend(spec.series.size() > 1);
   vtkChartLegend* legend = chart->GetLegend();
   legend->SetLabelSize(static_cast<int>(std::lround(18 * scale)));
@@ -466,11 +484,42 @@ PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
   legend->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
   legend->GetBrush()->SetColor(255, 255, 255, 235);
   legend->GetPen()->SetColor(120, 120, 120, 255);
+}
 
-  ErrorCatcher window_errors(window);
-  window->Render();
+/// Draws the chart of `data` (the spec's series, checked and thinned) into a window and writes it
+/// to `png_path`; a display must be there.
+void draw_chart(const PlotSpec& spec, const std::vector<Points>& data, Span xs, Span ys, const std::string& png_path) {
+  // Sizes (fonts, lines, markers) are for 1200x800, scaled with the image but never below half.
+  const double scale = std::max(0.5, std::min(spec.width / 1200.0, spec.height / 800.0));
+  ChartWindow w(spec.width, spec.height);
+  set_up_chart(w.chart, spec, xs, ys, scale);
+  for (size_t k = 0; k < spec.series.size(); ++k) add_series(w.chart, spec.series[k], k, data[k], scale);
+  set_up_legend(w.chart, spec, scale);
+  ErrorCatcher window_errors(w.window);
+  w.window->Render();
   if (window_errors.failed()) throw RunError("plot: rendering failed: " + window_errors.message());
-  write_png(window, png_path);
+  write_png(w.window, png_path);
+}
+
+}  // namespace
+
+PlotReport write_plot_png(const PlotSpec& spec, const std::string& png_path) {
+  const auto start = Clock::now();
+  // Everything is checked before an X server or a window is started.
+  check_spec(spec, png_path);
+  PlotReport report;
+  std::vector<Points> data = checked_points(spec, report);
+  check_folder(png_path);
+
+  const Span xs = axis_span(spec.x_range, data, spec.log_x, true);
+  const Span ys = axis_span(spec.y_range, data, spec.log_y, false);
+  decimate(data, spec, xs, ys);
+  for (const Points& p : data) report.points_drawn += p.x.size();
+
+  HeadlessDisplay display(spec.width, spec.height);  // before any VTK window exists
+  report.started_xvfb = display.started_xvfb();
+  const auto draw = Clock::now();
+  draw_chart(spec, data, xs, ys, png_path);
   report.draw_seconds = since(draw);
   report.seconds = since(start);
   return report;
