@@ -4,9 +4,10 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/file_text.h"
+#include "support/shell_quote.h"
 
 namespace pdamp::test {
 
@@ -15,21 +16,32 @@ struct BinaryResult {
   std::string out, err;
 };
 
-inline std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// How the binary is started, beyond its arguments.
+struct RunOptions {
+  std::string env;                    ///< for env(1) before the binary ("-u DISPLAY", "DISPLAY=:1"); empty: none
+  std::filesystem::path working_dir;  ///< the folder it runs in; empty: the test's own
+};
+
+/// Run under `env ENV`.
+inline RunOptions with_env(const std::string& env) {
+  RunOptions how;
+  how.env = env;
+  return how;
 }
 
-/// `arguments` is passed to the shell as written; `scratch` is a folder for the captured streams.
-inline BinaryResult run_pdamp(const std::string& arguments, const std::filesystem::path& scratch) {
+/// `arguments` is passed to the shell as written; `scratch` is a folder for the captured streams
+/// (stdout.txt, stderr.txt). stdin is /dev/null.
+inline BinaryResult run_pdamp(const std::string& arguments, const std::filesystem::path& scratch,
+                              const RunOptions& how = {}) {
   const std::filesystem::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string command = std::string(PDAMP_BINARY) + " " + arguments + " > '" + out.string() + "' 2> '" +
-                              err.string() + "'";
+  std::string command;
+  if (!how.working_dir.empty()) command += "cd " + quoted(how.working_dir.string()) + " && ";
+  if (!how.env.empty()) command += "env " + how.env + " ";
+  command += quoted(PDAMP_BINARY) + " " + arguments + " > " + quoted(out.string()) + " 2> " + quoted(err.string()) +
+             " < /dev/null";
   const int raw = std::system(command.c_str());
   BinaryResult r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = read_file(out);
   r.err = read_file(err);
   return r;

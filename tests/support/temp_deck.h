@@ -1,5 +1,6 @@
 #pragma once
-// A scratch directory for decks written by a test; removed when the test ends.
+// A scratch folder for a test: the decks and tables it writes, the outputs of its runs; removed
+// when the test ends.
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,10 @@ class TempDir {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
-  ~TempDir() { std::filesystem::remove_all(path_); }
+  ~TempDir() {
+    std::error_code ec;  // a destructor must not throw
+    std::filesystem::remove_all(path_, ec);
+  }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
 
@@ -30,6 +34,7 @@ class TempDir {
     return file.string();
   }
   const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
   std::filesystem::path path_;

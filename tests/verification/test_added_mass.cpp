@@ -20,20 +20,19 @@
 #include <string>
 #include <vector>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
+#include "support/sine_fit.h"
 
 using pdamp::test::DeckRun;
+using pdamp::test::fit_node_sine;
+using pdamp::test::num;
+using pdamp::test::SineFit;
 
 namespace {
 
 constexpr double kM = 1.0, kK = 4.0e4, kR = 0.01, kRho = 7860.0, kPreload = 5.0e-4;  // preload overlap / r
 const double kParticleMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 // The master node (z free, on the spring and dashpot c), the box and the sphere at its centre.
 std::string damper(double c, double t_end, const std::string& extra) {
@@ -103,16 +102,8 @@ TEST_CASE("added mass: the forced amplitude matches the receptance of the struct
                             "\n";
   DeckRun run(damper(c, 5 * period, extra));
   // Least-squares fit x = a sin(w t) + b cos(w t) over whole periods.
-  double ss = 0, sc = 0, cc = 0, xs = 0, xc = 0;
-  while (!run->finished()) {
-    run->step();
-    const double t = run->time(), x = run->structure().nodes[0].u.z();
-    const double s = std::sin(w * t), co = std::cos(w * t);
-    ss += s * s, sc += s * co, cc += co * co, xs += x * s, xc += x * co;
-  }
-  const double det = ss * cc - sc * sc;
-  const double a = (xs * cc - xc * sc) / det, b = (xc * ss - xs * sc) / det;
-  const double fitted_amplitude = std::hypot(a, b), fitted_phase = std::atan2(-b, a);
+  const SineFit fit = fit_node_sine(run, w);
+  const double fitted_amplitude = fit.amplitude, fitted_phase = fit.phase;
   std::printf("added mass, forced at 0.8 wn: amplitude %.8g (added-mass receptance %.8g, error %.2e; bare %.8g, off by "
               "%.2e), phase %.6f rad (exact %.6f)\n",
               fitted_amplitude, amplitude, fitted_amplitude / amplitude - 1, bare, fitted_amplitude / bare - 1, fitted_phase,

@@ -19,21 +19,17 @@
 #include <cstdio>
 #include <string>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
 constexpr double kR = 0.003, kRho = 7860.0;
 const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 // A deterministic, varied velocity of about `speed` for particle i.
 Vec3 velocity(int i, double speed) {

@@ -29,21 +29,17 @@
 #include <cstdio>
 #include <string>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
 using pdamp::test::box_deck;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
 constexpr double kRho = 7860.0, kE = 1.93e11, kNu = 0.29, kR = 0.001, kG = 9.81;
-
-std::string num(double x) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
 
 struct RollingResult {
   double onset = -1.0;  // time slip fell below the threshold

@@ -27,10 +27,12 @@
 #include <cstdio>
 #include <string>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
@@ -38,12 +40,6 @@ constexpr double kRho = 7860.0, kE = 1.93e11, kNu = 0.29, kR = 0.001, kRc = 0.00
 const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
 const double kEStar = kE / (1.0 - kNu * kNu);  // against a rigid wall
 const double kREff = kR * kRc / (kRc - kR);
-
-std::string num(double x) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
 
 double hertz(double r_eff, double d) { return 4.0 / 3.0 * kEStar * std::sqrt(r_eff) * d * std::sqrt(d); }
 double overlap_for(double force, double r_eff) {

@@ -17,21 +17,17 @@
 #include <cstdio>
 #include <string>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
 constexpr double kR = 0.0025, kMassNode = 0.1, kK = 3553.0;  // sqrt(k / M) / 2 pi = 30 Hz
 constexpr int kSpheres = 16;
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 // 16 spheres on a 2 x 2 x 4 lattice in a 30 mm box, with varied velocities of ~0.3 m/s.
 std::string spheres() {

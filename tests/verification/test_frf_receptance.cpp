@@ -12,14 +12,16 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <sstream>
 #include <string>
 
 #include "post/csv_table.h"
+#include "support/deck_number.h"
+#include "support/key_values.h"
 #include "support/run_binary.h"
 #include "support/temp_deck.h"
 
+using pdamp::test::key_values;
+using pdamp::test::num;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
 
@@ -27,23 +29,6 @@ namespace {
 
 constexpr double kMass = 2.0, kStiffness = 8.0e4, kZeta = 0.05, kForce = 10.0;
 const double kDamping = 2.0 * kZeta * std::sqrt(kStiffness * kMass);
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
-
-std::map<std::string, std::string> keys(const std::string& out) {
-  std::map<std::string, std::string> k;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto colon = line.find(": ");
-    if (colon != std::string::npos) k[line.substr(0, colon)] = line.substr(colon + 2);
-  }
-  return k;
-}
 
 std::complex<double> receptance(double hz) {
   const double w = 2 * M_PI * hz;
@@ -80,7 +65,7 @@ TEST_CASE("frf of a stepped sweep matches the analytic receptance, up and down",
   INFO(frf.out << frf.err);
   REQUIRE(frf.status == 0);
   CHECK(std::filesystem::file_size(up + "/frf.png") > 1000);
-  const auto k = keys(frf.out);
+  const auto k = key_values(frf.out);
 
   for (const std::string& name : {up, down}) {
     const pdamp::post::CsvTable t = pdamp::post::read_csv_table(name + "/frf.csv");

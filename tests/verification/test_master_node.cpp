@@ -14,20 +14,19 @@
 #include <string>
 #include <vector>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
+#include "support/sine_fit.h"
 
 using pdamp::test::DeckRun;
+using pdamp::test::fit_node_sine;
+using pdamp::test::num;
+using pdamp::test::SineFit;
 
 namespace {
 
 constexpr double kMass = 2.0, kStiffness = 8.0e4;  // wn = 200 rad/s, 31.8 Hz
 const double kWn = std::sqrt(kStiffness / kMass);
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 std::string oscillator(double zeta, double dt, double t_end, const std::string& extra) {
   const double c = 2.0 * zeta * std::sqrt(kStiffness * kMass);
@@ -96,16 +95,8 @@ TEST_CASE("master node: forced response matches the analytic receptance at five 
                               num(amplitude * w * std::cos(phase)) + "\n";
     DeckRun run(oscillator(zeta, dt, 5 * period, extra));
     // Least-squares fit x = a sin(w t) + b cos(w t) over whole periods.
-    double ss = 0, sc = 0, cc = 0, xs = 0, xc = 0;
-    while (!run->finished()) {
-      run->step();
-      const double t = run->time(), x = run->structure().nodes[0].u.z();
-      const double s = std::sin(w * t), co = std::cos(w * t);
-      ss += s * s, sc += s * co, cc += co * co, xs += x * s, xc += x * co;
-    }
-    const double det = ss * cc - sc * sc;
-    const double a = (xs * cc - xc * sc) / det, b = (xc * ss - xs * sc) / det;
-    const double fitted_amplitude = std::hypot(a, b), fitted_phase = std::atan2(-b, a);
+    const SineFit fit = fit_node_sine(run, w);
+    const double fitted_amplitude = fit.amplitude, fitted_phase = fit.phase;
     std::printf("forced at %.2f wn: amplitude %.8g (exact %.8g), phase %.6f rad (exact %.6f)\n", ratio, fitted_amplitude,
                 amplitude, fitted_phase, phase);
     INFO("w / wn = " << ratio);

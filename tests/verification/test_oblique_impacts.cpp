@@ -35,11 +35,13 @@
 #include <cstdio>
 #include <string>
 
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
 using pdamp::test::box_deck;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
@@ -47,12 +49,6 @@ constexpr double kRho = 7860.0, kR = 0.001, kSpeed = 1.0, kGap = 1e-9;
 // The production step (the automatic one is 1.08e-7 s here: 50 steps per wall contact) and a fine step.
 constexpr double kDt = 1e-7, kFineDt = 1e-9;
 constexpr double kAngles[] = {0, 15, 30, 45, 60, 75, 85, 89};
-
-std::string num(double x) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
 
 double kinetic(const Vec3& v, const Vec3& omega) {
   const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;

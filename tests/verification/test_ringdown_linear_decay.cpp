@@ -12,37 +12,22 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <sstream>
 #include <string>
 
 #include "post/csv_table.h"
+#include "support/deck_number.h"
+#include "support/key_values.h"
 #include "support/run_binary.h"
 #include "support/temp_deck.h"
 
+using pdamp::test::key_values;
+using pdamp::test::num;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
 
 namespace {
 
 constexpr double kMass = 2.0, kStiffness = 8.0e4;
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
-
-std::map<std::string, std::string> keys(const std::string& out) {
-  std::map<std::string, std::string> k;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto colon = line.find(": ");
-    if (colon != std::string::npos) k[line.substr(0, colon)] = line.substr(colon + 2);
-  }
-  return k;
-}
 
 // The deck: one node moving along z only, 800 steps per period (the integrator's own damping error,
 // O(dt^2), is then 5e-5 of zeta 0.002 and 6e-6 of 0.01; at 400 steps it is 1.3e-4 and 9e-5), history
@@ -74,7 +59,7 @@ TEST_CASE("ring-down of a linear free decay returns the deck's zeta and damped f
     const auto ring = run_pdamp("ringdown '" + out + "'" + (zeta == 0.01 ? "" : " --plot no"), dir.path());
     INFO(ring.out << ring.err);
     REQUIRE(ring.status == 0);
-    const auto k = keys(ring.out);
+    const auto k = key_values(ring.out);
     const double wn = std::sqrt(kStiffness / kMass), fd = wn * std::sqrt(1 - zeta * zeta) / (2 * M_PI);
     const double measured = std::stod(k.at("zeta")), frequency = std::stod(k.at("frequency"));
     const double with_54_6 = -std::stod(k.at("slope_db")) / (54.6 * std::stod(k.at("natural_frequency")));
@@ -100,7 +85,7 @@ TEST_CASE("ring-down of a linear free decay returns the deck's zeta and damped f
       // The acceleration, in dB re 1 g: the same decay. a(0) = -k x0 / m = -40 = -4.08 g.
       const auto accel = run_pdamp("ringdown '" + out + "' --signal a --g 9.81 --plot no", dir.path());
       REQUIRE(accel.status == 0);
-      const auto a = keys(accel.out);
+      const auto a = key_values(accel.out);
       CHECK(a.at("signal") == "1.az");
       CHECK(std::abs(std::stod(a.at("zeta")) / zeta - 1) < 2e-4);
       const pdamp::post::CsvTable aw = pdamp::post::read_csv_table(out + "/damping_vs_amplitude.csv");

@@ -4,12 +4,16 @@
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <cstdio>
-#include <memory>
 #include <regex>
 #include <string>
 
 #include "deck/deck_reader.h"
+#include "support/run_binary.h"
+#include "support/temp_deck.h"
+
+using pdamp::test::BinaryResult;
+using pdamp::test::run_pdamp;
+using pdamp::test::TempDir;
 
 namespace {
 
@@ -60,12 +64,10 @@ TEST_CASE("Table 1: every configuration's mass within 0.5 % of the paper", "[tab
 
 TEST_CASE("Table 1: pdamp check reports the mass the paper gives", "[table1][verification][cli]") {
   // The 80-sphere row through the command line, as an analyst would read it.
-  const std::string command = std::string(PDAMP_BINARY) + " check " + kDeck + " -D CONFIG=7 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  REQUIRE(pipe);
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof buffer, pipe.get())) output.append(buffer, n);
+  const TempDir dir;
+  const BinaryResult r = run_pdamp(std::string("check ") + kDeck + " -D CONFIG=7", dir.path());
+  REQUIRE(r.status != -1);  // the command ran
+  const std::string output = r.out + r.err;
   std::smatch match;
   REQUIRE(std::regex_search(output, match, std::regex(R"(part 1: 80 spheres, .*total mass ([0-9.eE+-]+) g)")));
   const double reported = std::stod(match[1]);

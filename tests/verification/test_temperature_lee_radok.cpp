@@ -13,10 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "support/curve_arithmetic.h"
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
+using pdamp::test::between;
 using pdamp::test::box_deck;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
 
@@ -41,12 +45,6 @@ const std::vector<Point> kCurve = {{20.0, 3.2e9, 0.9e9, 1e3 * kTmid},
                                    {110.0, 2.6e9, 1.1e9, 1e-2 * kTmid},
                                    {140.0, 2.5e9, 1.2e9, 1e-3 * kTmid}};
 
-std::string g17(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
 // Curve::value's own arithmetic for a point curve (SFA 1, SFO 1, no offsets), held at the ends.
 double interpolate(double t, double Point::*field) {
   if (t <= kCurve.front().t) return kCurve.front().*field;
@@ -54,13 +52,12 @@ double interpolate(double t, double Point::*field) {
   size_t k = 1;
   while (kCurve[k].t < t) ++k;
   const Point &a = kCurve[k - 1], &b = kCurve[k];
-  const double w = (t - a.t) / (b.t - a.t);
-  return 1.0 * (a.*field + w * (b.*field - a.*field) + 0.0);
+  return between(t, a.t, a.*field, b.t, b.*field);
 }
 
 std::string curve(int id, double Point::*field) {
   std::string text = "*DEFINE_CURVE\n" + std::to_string(id) + "\n";
-  for (const Point& p : kCurve) text += g17(p.t) + ", " + g17(p.*field) + "\n";
+  for (const Point& p : kCurve) text += num(p.t) + ", " + num(p.*field) + "\n";
   return text;
 }
 
@@ -85,16 +82,16 @@ double restitution(const std::string& material, const std::string& extra = "") {
 
 // At temperature T through the curves.
 double restitution_with_curves(double t) {
-  const std::string material = "*MAT_VISCOELASTIC_MAXWELL3\n1, " + g17(kRho) + ", 3.0e9, 1.0e9, 1.0, " + g17(kNu) +
+  const std::string material = "*MAT_VISCOELASTIC_MAXWELL3\n1, " + num(kRho) + ", 3.0e9, 1.0e9, 1.0, " + num(kNu) +
                                "\n*MAT_ADD_TEMPERATURE_CURVES\n1, 11, 12, 13\n" + curve(11, &Point::e0) +
                                curve(12, &Point::einf) + curve(13, &Point::tau);
-  return restitution(material, "*CONTROL_TEMPERATURE\n" + g17(t) + "\n");
+  return restitution(material, "*CONTROL_TEMPERATURE\n" + num(t) + "\n");
 }
 
 // The same impact with the values at T written on the card.
 double restitution_on_card(double t) {
-  return restitution("*MAT_VISCOELASTIC_MAXWELL3\n1, " + g17(kRho) + ", " + g17(interpolate(t, &Point::e0)) + ", " +
-                     g17(interpolate(t, &Point::einf)) + ", " + g17(interpolate(t, &Point::tau)) + ", " + g17(kNu) +
+  return restitution("*MAT_VISCOELASTIC_MAXWELL3\n1, " + num(kRho) + ", " + num(interpolate(t, &Point::e0)) + ", " +
+                     num(interpolate(t, &Point::einf)) + ", " + num(interpolate(t, &Point::tau)) + ", " + num(kNu) +
                      "\n");
 }
 

@@ -12,12 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "support/csv_file.h"
 #include "support/run_binary.h"
+#include "support/shell_quote.h"
+#include "support/signal_run.h"
 #include "support/temp_deck.h"
 
 namespace fs = std::filesystem;
 using pdamp::test::BinaryResult;
+using pdamp::test::quoted;
 using pdamp::test::read_file;
+using pdamp::test::run_and_signal;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
 
@@ -49,53 +54,10 @@ std::string decay_deck() {
          "*CONTROL_TIMESTEP\n7.85e-5,\n*DATABASE_HISTORY_NODE\n1,\n*DATABASE_NODOUT\n2.0e-4,\n*END\n";
 }
 
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // summary.csv as cells (RFC 4180 quoting).
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1, std::vector<std::string>(1));
-  bool in_quotes = false;
-  for (std::size_t k = 0; k < text.size(); ++k) {
-    const char c = text[k];
-    if (in_quotes) {
-      if (c == '"' && k + 1 < text.size() && text[k + 1] == '"') {
-        rows.back().back() += '"';
-        ++k;
-      } else if (c == '"') {
-        in_quotes = false;
-      } else {
-        rows.back().back() += c;
-      }
-    } else if (c == '"') {
-      in_quotes = true;
-    } else if (c == ',') {
-      rows.back().emplace_back();
-    } else if (c == '\n') {
-      rows.emplace_back(1);
-    } else {
-      rows.back().back() += c;
-    }
-  }
-  if (rows.back().size() == 1 && rows.back()[0].empty()) rows.pop_back();
-  return rows;
-}
+using Summary = pdamp::test::CsvCells;
 
-struct Summary {
-  std::vector<std::vector<std::string>> rows;
-  std::size_t column(const std::string& name) const {
-    for (std::size_t k = 0; k < rows.at(0).size(); ++k)
-      if (rows[0][k] == name) return k;
-    FAIL("summary.csv has no column " << name);
-    return 0;
-  }
-  const std::string& at(std::size_t row, const std::string& name) const { return rows.at(row).at(column(name)); }
-};
-
-Summary read_summary(const fs::path& out) { return {parse_csv(read_file(out / "summary.csv"))}; }
+Summary read_summary(const fs::path& out) { return pdamp::test::read_csv_cells(out / "summary.csv"); }
 
 double seconds_of(const std::function<void()>& f) {
   const auto start = std::chrono::steady_clock::now();
@@ -246,17 +208,14 @@ TEST_CASE("batch: SIGTERM stops the row under way with a restart file and rows n
   const std::string deck = dir.write("decay.k", decay_deck());
   // About 10^8 steps a row: far longer than the second before the signal.
   const std::string table = dir.write("long.csv", "T_END\n1.0e4\n1.0e4\n1.0e4\n");
-  const fs::path out = dir.path() / "out", capture = dir.path() / "capture.txt";
+  const fs::path out = dir.path() / "out";
   // The signal goes once the first row's run has started (its log is there), however loaded the
   // machine: the batch's handlers are installed by then.
-  const std::string status = (dir.path() / "status.txt").string();
-  const std::string command =
-      quoted(PDAMP_BINARY) + " batch " + deck + " --table " + table + " -o " + out.string() + " > " + capture.string() +
-      " 2>&1 & p=$!; for i in $(seq 6000); do [ -e '" + (out / "row_001" / "pdamp.log").string() +
-      "' ] && break; sleep 0.01; done; sleep 0.2; kill -TERM $p; wait $p; echo $? > '" + status + "'";
-  REQUIRE(std::system(command.c_str()) == 0);
-  INFO(read_file(capture));
-  CHECK(read_file(status) == "143\n");
+  const int status = run_and_signal("batch " + deck + " --table " + table + " -o " + out.string(), "TERM",
+                                    out / "row_001" / "pdamp.log", dir.path(), 0.2);
+  REQUIRE(status != -1);
+  INFO(read_file(dir.path() / "stdout.txt") << read_file(dir.path() / "stderr.txt"));
+  CHECK(status == 143);
   const Summary s = read_summary(out);
   REQUIRE(s.rows.size() == 4);
   CHECK(s.at(1, "status") == "interrupted");

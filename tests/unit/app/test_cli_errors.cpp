@@ -4,36 +4,23 @@
 // to a second directory, so the first must hold exactly the same files afterwards.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "support/run_binary.h"
+#include "support/temp_deck.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
-
-std::string quoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using pdamp::test::RunOptions;
+using pdamp::test::run_pdamp;
+using pdamp::test::TempDir;
+using Result = pdamp::test::BinaryResult;
 
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
@@ -41,66 +28,42 @@ std::set<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
 // A fresh directory to run in, with copies of the named files from tests/data/errors/ (their
 // relative paths kept), and one beside it for the captured output. Both removed at the end.
 class Sandbox {
  public:
   explicit Sandbox(const std::vector<std::string>& files = {}) {
-    static int counter = 0;
-    const auto tick = std::chrono::steady_clock::now().time_since_epoch().count();
-    const std::string stem = "pdamp_cli_errors_" + std::to_string(::getpid()) + "_" + std::to_string(tick) + "_" +
-                             std::to_string(counter++);
-    run_dir_ = fs::temp_directory_path() / stem;
-    capture_dir_ = fs::temp_directory_path() / (stem + "_capture");
-    fs::create_directories(run_dir_);
-    fs::create_directories(capture_dir_);
     for (const std::string& f : files) {
       const fs::path target = run_dir_ / f;
       fs::create_directories(target.parent_path());
       fs::copy_file(fs::path(PDAMP_TEST_DATA) / "errors" / f, target);
     }
-    before_ = listing(run_dir_);
-  }
-  ~Sandbox() {
-    std::error_code ec;
-    fs::remove_all(run_dir_, ec);
-    fs::remove_all(capture_dir_, ec);
+    before_ = listing(run_dir_.path());
   }
 
   // Runs `pdamp ARGS` in the sandbox.
   Result run(const std::string& args) const {
-    const fs::path out = capture_dir_ / "stdout", err = capture_dir_ / "stderr";
-    const std::string command = "cd " + quoted(run_dir_.string()) + " && " + quoted(PDAMP_BINARY) + " " + args +
-                                " > " + quoted(out.string()) + " 2> " + quoted(err.string()) + " < /dev/null";
-    const int raw = std::system(command.c_str());
-    Result r;
-    r.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    RunOptions in_sandbox;
+    in_sandbox.working_dir = run_dir_.path();
+    return run_pdamp(args, capture_dir_.path(), in_sandbox);
   }
 
   // The files now in the run directory that were not there before.
   std::set<std::string> written() const {
-    std::set<std::string> now = listing(run_dir_), added;
+    std::set<std::string> now = listing(run_dir_.path()), added;
     for (const std::string& n : now)
       if (!before_.count(n)) added.insert(n);
     return added;
   }
   std::set<std::string> removed() const {
-    std::set<std::string> now = listing(run_dir_), gone;
+    std::set<std::string> now = listing(run_dir_.path()), gone;
     for (const std::string& n : before_)
       if (!now.count(n)) gone.insert(n);
     return gone;
   }
 
  private:
-  fs::path run_dir_, capture_dir_;
+  TempDir run_dir_, capture_dir_;
   std::set<std::string> before_;
 };
 

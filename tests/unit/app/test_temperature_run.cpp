@@ -2,13 +2,16 @@
 // temperature curves at *CONTROL_TEMPERATURE T writes the same bytes of history.csv and energy.csv
 // as the same deck with the values at T written on its cards.
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "support/curve_arithmetic.h"
+#include "support/deck_number.h"
 #include "support/run_binary.h"
 #include "support/temp_deck.h"
 
+using pdamp::test::between;
+using pdamp::test::num;
 using pdamp::test::read_file;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
@@ -16,18 +19,6 @@ using pdamp::test::TempDir;
 namespace {
 
 constexpr double kT = 112.5;
-
-std::string g17(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
-
-// Curve::value's arithmetic between two points, scaled by sfo.
-double between(double x, double x0, double y0, double x1, double y1, double sfo = 1.0) {
-  const double w = (x - x0) / (x1 - x0);
-  return sfo * (y0 + w * (y1 - y0) + 0.0);
-}
 
 // A ring-down of a host on a spring carrying a box of polymer (Maxwell3) and steel balls, with
 // Mindlin friction (TMODEL 3, so PR and E enter the tangential stiffness too). `materials` and
@@ -50,7 +41,7 @@ std::string ring_down(const std::string& materials, const std::string& contact) 
 TEST_CASE("run: temperature curves at T give the bytes of the deck with the values at T on its cards",
           "[app][run][temperature]") {
   const std::string with_curves =
-      ring_down("*CONTROL_TEMPERATURE\n" + g17(kT) +
+      ring_down("*CONTROL_TEMPERATURE\n" + num(kT) +
                     "\n"
                     "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, 3.0e9, 3.0e6, 1.0, 0.35\n"
                     "*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n*MAT_RIGID\n3, 7850.0, 200.0e9, 0.30\n"
@@ -63,12 +54,12 @@ TEST_CASE("run: temperature curves at T give the bytes of the deck with the valu
                     "*DEFINE_CURVE\n20\n20.0, 0.30\n160.0, 0.60\n*DEFINE_CURVE\n21\n20.0, 0.20\n160.0, 0.40\n",
                 "*CONTACT_PARTICLE\n0.3, 0.2, 3\n20, 21\n");
   const std::string on_cards = ring_down(
-      "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, " + g17(between(kT, 100.0, 2.2e9, 200.0, 1.6e9)) + ", " +
-          g17(between(kT, 20.0, 3.0e6, 200.0, 4.5e6)) + ", " + g17(between(kT, 100.0, 3.0e3, 120.0, 1.0e2, 1.0e-6)) +
-          ", " + g17(between(kT, 20.0, 0.35, 160.0, 0.45)) + "\n*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n" +
-          "*MAT_RIGID\n3, 7850.0, " + g17(between(kT, 20.0, 200.0e9, 300.0, 186.0e9)) + ", 0.30\n",
-      "*CONTACT_PARTICLE\n" + g17(between(kT, 20.0, 0.30, 160.0, 0.60)) + ", " +
-          g17(between(kT, 20.0, 0.20, 160.0, 0.40)) + ", 3\n");
+      "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, " + num(between(kT, 100.0, 2.2e9, 200.0, 1.6e9)) + ", " +
+          num(between(kT, 20.0, 3.0e6, 200.0, 4.5e6)) + ", " + num(between(kT, 100.0, 3.0e3, 120.0, 1.0e2, 1.0e-6)) +
+          ", " + num(between(kT, 20.0, 0.35, 160.0, 0.45)) + "\n*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n" +
+          "*MAT_RIGID\n3, 7850.0, " + num(between(kT, 20.0, 200.0e9, 300.0, 186.0e9)) + ", 0.30\n",
+      "*CONTACT_PARTICLE\n" + num(between(kT, 20.0, 0.30, 160.0, 0.60)) + ", " +
+          num(between(kT, 20.0, 0.20, 160.0, 0.40)) + ", 3\n");
   // And the card values unchanged: a different run, so that the comparison can fail.
   const std::string at_card_values = ring_down(
       "*MAT_VISCOELASTIC_MAXWELL3\n1, 1190.0, 3.0e9, 3.0e6, 1.0, 0.35\n*MAT_ELASTIC\n2, 7800.0, 210.0e9, 0.30\n"

@@ -7,16 +7,18 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/hdf5_writer.h"
+#include "support/csv_file.h"
 #include "support/run_binary.h"
 #include "support/run_deck.h"
 #include "support/temp_deck.h"
 
 namespace fs = std::filesystem;
+using pdamp::test::CsvNumbers;
+using pdamp::test::read_csv_numbers;
 using pdamp::test::read_file;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
@@ -33,27 +35,6 @@ std::string drop_deck(const std::string& timestep = "0.0", const std::string& gr
          "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, " + gravity + "\n"
          "*CONTROL_TERMINATION\n0.01\n*CONTROL_TIMESTEP\n" + timestep + "\n*DATABASE_HISTORY_NODE\n1, 2\n"
          "*DATABASE_NODOUT\n5.0e-4\n*DATABASE_GLSTAT\n5.0e-4\n*DATABASE_HDF5\n5.0e-4\n*END\n";
-}
-
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
-
-Csv read_csv(const fs::path& path) {
-  std::istringstream in(read_file(path));
-  Csv csv;
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream header(line);
-  while (std::getline(header, cell, ',')) csv.columns.push_back(cell);
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::vector<double> row;
-    while (std::getline(s, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
 }
 
 /// Owns an HDF5 id for the test's reads.
@@ -123,7 +104,7 @@ double double_attribute(hid_t loc, const std::string& object, const char* name) 
 }
 
 /// /GROUP holds one dataset per CSV column, named as in the CSV header, with the CSV's values exactly.
-void check_table(hid_t file, const std::string& group, const Csv& csv) {
+void check_table(hid_t file, const std::string& group, const CsvNumbers& csv) {
   REQUIRE(!csv.rows.empty());
   for (size_t c = 0; c < csv.columns.size(); ++c) {
     const std::string path = "/" + group + "/" + csv.columns[c];
@@ -173,7 +154,7 @@ TEST_CASE("hdf5: results.h5 holds the CSV histories and energies, the frames and
   CHECK(string_attribute(file.id, "/history/1.rz", "units") == "kg*m/s^2");
   CHECK(string_attribute(file.id, "/energy/e_balance", "units") == "kg*m^2/s^2");
 
-  const Csv history = read_csv(out / "history.csv"), energy = read_csv(out / "energy.csv");
+  const CsvNumbers history = read_csv_numbers(out / "history.csv"), energy = read_csv_numbers(out / "energy.csv");
   CHECK(history.rows.size() == 21);  // t = 0, 20 outputs
   check_table(file.id, "history", history);
   check_table(file.id, "energy", energy);
@@ -257,5 +238,6 @@ TEST_CASE("hdf5: a failing run leaves a whole, readable results.h5", "[hdf5][io]
   const hsize_t frames = frame_count(file.id);
   CHECK(frames >= 1);
   CHECK(read_dataset<double>(file.id, "/energy/t").size() == frames);
-  CHECK(read_dataset<double>(file.id, "/history/t").size() == read_csv(dir.path() / "drop" / "history.csv").rows.size());
+  CHECK(read_dataset<double>(file.id, "/history/t").size() ==
+        read_csv_numbers(dir.path() / "drop" / "history.csv").rows.size());
 }

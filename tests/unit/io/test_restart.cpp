@@ -7,10 +7,12 @@
 
 #include "io/restart_writer.h"
 #include "support/run_binary.h"
+#include "support/signal_run.h"
 #include "support/temp_deck.h"
 
 namespace fs = std::filesystem;
 using pdamp::test::read_file;
+using pdamp::test::run_and_signal;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
 
@@ -112,18 +114,6 @@ std::string h5dump(const std::string& option, const fs::path& file, const fs::pa
   if (std::system(command.c_str()) != 0) return "h5dump failed: " + read_file(text);
   const std::string all = read_file(text);
   return all.substr(all.find('\n') + 1);
-}
-
-// Starts `pdamp ARGS` in the background, sends `signal` once `wait_for` exists (the run is under
-// way however loaded the machine is; 60 s at most), returns the exit status.
-int run_and_signal(const std::string& args, const std::string& signal, const fs::path& wait_for,
-                   const fs::path& scratch) {
-  const std::string command = std::string(PDAMP_BINARY) + " " + args + " > '" + (scratch / "stdout.txt").string() +
-                              "' 2> '" + (scratch / "stderr.txt").string() + "' & p=$!; for i in $(seq 6000); do [ -e '" +
-                              wait_for.string() + "' ] && break; sleep 0.01; done; kill -" + signal +
-                              " $p; wait $p; echo $? > '" + (scratch / "status.txt").string() + "'";
-  if (std::system(command.c_str()) != 0) return -1;
-  return std::stoi(read_file(scratch / "status.txt"));
 }
 
 fs::path newest_restart(const fs::path& dir) {

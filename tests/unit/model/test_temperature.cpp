@@ -9,9 +9,11 @@
 #include "core/error.h"
 #include "deck/deck_reader.h"
 #include "model/model_summary.h"
+#include "support/curve_arithmetic.h"
 #include "support/temp_deck.h"
 
 using Catch::Matchers::Contains;
+using pdamp::test::between;
 using pdamp::test::TempDir;
 
 namespace {
@@ -44,12 +46,6 @@ std::string deck(const std::string& temperature = "*CONTROL_TEMPERATURE\n87.5\n"
          "*PARTICLE_GENERATE\n1, 1, 3, 2.0e-3, 5\n2, 1, 3, 2.5e-3, 6\n"
          "*CONTACT_PARTICLE\n" +
          contact + "*CONTROL_TERMINATION\n0.1\n*END\n";
-}
-
-// Linear between (x0, y0) and (x1, y1) at x, scaled by sfo: Curve::value's own arithmetic.
-double between(double x, double x0, double y0, double x1, double y1, double sfo = 1.0) {
-  const double w = (x - x0) / (x1 - x0);
-  return sfo * (y0 + w * (y1 - y0) + 0.0);
 }
 
 pdamp::Model read(const std::string& text, const TempDir& dir) { return pdamp::read_deck(dir.write("deck.k", text)); }

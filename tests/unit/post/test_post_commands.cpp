@@ -4,38 +4,22 @@
 // naming the option or the file for bad input.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <map>
-#include <sstream>
 #include <string>
 
 #include "post/csv_table.h"
+#include "support/deck_number.h"
+#include "support/key_values.h"
 #include "support/run_binary.h"
 #include "support/temp_deck.h"
 
 using Catch::Matchers::Contains;
+using pdamp::test::key_values;
+using pdamp::test::num;
 using pdamp::test::run_pdamp;
 using pdamp::test::TempDir;
 
 namespace {
-
-std::map<std::string, std::string> keys(const std::string& out) {
-  std::map<std::string, std::string> k;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto colon = line.find(": ");
-    if (colon != std::string::npos) k[line.substr(0, colon)] = line.substr(colon + 2);
-  }
-  return k;
-}
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 // history.csv with nodes 4 and 9: node 4 decays along y at zeta 0.01, 25 Hz; in two dwells
 // (20 Hz, 30 Hz, 1 s each) node 9's z follows 1e-3 sin(force phase - 0.5) and
@@ -69,7 +53,7 @@ TEST_CASE("pdamp frf and ringdown on written files: keys and outputs", "[post][c
   const auto frf = run_pdamp("frf '" + run + "' --plot no", dir.path());
   INFO(frf.out << frf.err);
   REQUIRE(frf.status == 0);
-  const auto k = keys(frf.out);
+  const auto k = key_values(frf.out);
   CHECK(std::stod(k.at("peak_frequency")) == 30.0);
   CHECK(std::stod(k.at("peak_amplitude")) == Approx(2e-3).epsilon(1e-8));
   CHECK(k.at("response") == "9.uz");
@@ -84,7 +68,7 @@ TEST_CASE("pdamp frf and ringdown on written files: keys and outputs", "[post][c
   const auto ring = run_pdamp("ringdown '" + run + "' --plot no", dir.path());
   INFO(ring.out << ring.err);
   REQUIRE(ring.status == 0);
-  const auto r = keys(ring.out);
+  const auto r = key_values(ring.out);
   CHECK(r.at("signal") == "4.uy");  // the first history node, the DOF that moves most
   CHECK(std::stod(r.at("zeta")) == Approx(0.01).epsilon(2e-3));
   CHECK(std::stod(r.at("frequency")) == Approx(25.0 * std::sqrt(1 - 1e-4)).epsilon(1e-4));
@@ -144,7 +128,7 @@ TEST_CASE("pdamp ringdown --signal u --g: amplitudes in dB re 1 g of the mode's 
       "ringdown '" + (dir.path() / "run").string() + "' --node 4 --dof 2 --signal u --g 9.81 --plot no", dir.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
-  auto k = keys(r.out);
+  auto k = key_values(r.out);
   CHECK_THAT(k["db_reference"], Contains("1 g"));
   const double w = 2 * M_PI * std::stod(k["natural_frequency"]);
   CHECK(w == Approx(2 * M_PI * 25.0).epsilon(1e-4));

@@ -18,20 +18,16 @@
 
 #include "model/loads.h"
 #include "solver/node_loads.h"
+#include "support/deck_number.h"
 #include "support/run_deck.h"
 
 using pdamp::SineLoad;
 using pdamp::SweepLoad;
 using pdamp::SweepMode;
 using pdamp::test::DeckRun;
+using pdamp::test::num;
 
 namespace {
-
-std::string num(double v) {
-  char t[40];
-  std::snprintf(t, sizeof t, "%.17g", v);
-  return t;
-}
 
 SweepLoad sweep(SweepMode mode, double f1, double f2, double dwell, int steps = 0) {
   SweepLoad s;

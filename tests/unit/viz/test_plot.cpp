@@ -2,11 +2,6 @@
 // starts its own Xvfb and writes a PNG of the requested size; the PNG is read back with VTK and its
 // pixels inspected. Set PDAMP_PLOT_KEEP=FOLDER to keep the PNGs there and look at them.
 #include <unistd.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -17,10 +12,15 @@
 #include <string>
 
 #include "core/error.h"
+#include "support/png_image.h"
+#include "support/temp_deck.h"
 #include "viz/headless_display.h"
 #include "viz/plot.h"
 
 namespace fs = std::filesystem;
+using pdamp::test::PngImage;
+using pdamp::test::read_png;
+using pdamp::test::TempDir;
 using pdamp::viz::PlotReport;
 using pdamp::viz::PlotSeries;
 using pdamp::viz::PlotSpec;
@@ -29,24 +29,6 @@ using pdamp::viz::write_plot_png;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-class Scratch {
- public:
-  Scratch() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() / ("pdamp_plot_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 // As in CI: no display, so write_plot_png has to start Xvfb. Restores DISPLAY afterwards.
 class NoDisplay {
@@ -113,22 +95,17 @@ struct Census {
 Census census(const fs::path& png) {
   REQUIRE(fs::exists(png));
   keep(png);
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(png.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  const PngImage image = read_png(png);
   Census c;
-  int dims[3];
-  image->GetDimensions(dims);
-  c.width = dims[0];
-  c.height = dims[1];
-  const int components = image->GetNumberOfScalarComponents();
+  c.width = image.width;
+  c.height = image.height;
+  const int components = image.components;
   REQUIRE(components >= 3);
   long ink = 0;
   c.pixels.reserve(static_cast<size_t>(c.width) * c.height * 3);
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width; ++x) {
-      const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+      const auto* p = image.pixel(x, y);
       c.colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
       if (p[0] < 250 || p[1] < 250 || p[2] < 250) ++ink;
       c.pixels.insert(c.pixels.end(), p, p + 3);
@@ -159,7 +136,7 @@ double receptance(double f) {
 }  // namespace
 
 TEST_CASE("plot: with no display, a PNG of the requested size with axes, text and the series colour", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   PlotSpec spec;
   spec.title = "displacement";
@@ -194,7 +171,7 @@ TEST_CASE("plot: with no display, a PNG of the requested size with axes, text an
 }
 
 TEST_CASE("plot: log-log FRF with up and down sweeps and measured points, with a legend", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   PlotSpec spec;
   spec.title = "frequency response";
@@ -231,7 +208,7 @@ TEST_CASE("plot: log-log FRF with up and down sweeps and measured points, with a
 }
 
 TEST_CASE("plot: log-y amplitude, linear x, explicit ranges, own colours and a dashed fit", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   PlotSpec spec;
   spec.title = "ring-down";
@@ -257,7 +234,7 @@ TEST_CASE("plot: log-y amplitude, linear x, explicit ranges, own colours and a d
 }
 
 TEST_CASE("plot: log axes over less than a decade and over twelve decades, and a small image", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   pdamp::viz::HeadlessDisplay display(1200, 800);
   PlotSpec narrow;
@@ -295,7 +272,7 @@ TEST_CASE("plot: log axes over less than a decade and over twelve decades, and a
 }
 
 TEST_CASE("plot: 1e5-point ring-down in dB with a fitted line is decimated and quick", "[plot][viz][timing]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   // One display for several plots: each plot then reuses it.
   pdamp::viz::HeadlessDisplay display(1200, 800);
@@ -363,7 +340,7 @@ TEST_CASE("plot: 1e5-point ring-down in dB with a fitted line is decimated and q
 }
 
 TEST_CASE("plot: a many-point scatter is thinned to one point per half pixel", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   PlotSpec spec;
   spec.title = "damping against amplitude";
@@ -390,7 +367,7 @@ TEST_CASE("plot: a many-point scatter is thinned to one point per half pixel", "
 }
 
 TEST_CASE("plot: bad input is an InputError and nothing is written, an unwritable path a RunError", "[plot][viz]") {
-  Scratch s;
+  TempDir s;
   NoDisplay none;
   const std::string png = (s / "bad.png").string();
   PlotSpec ok;

@@ -1,43 +1,33 @@
 // `pdamp plot`: columns of CSV files drawn as a PNG with no display (DISPLAY unset, as in CI); bad
 // requests exit 2 and name what is wrong.
-#include <sys/wait.h>
-#include <unistd.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "support/png_image.h"
+#include "support/run_binary.h"
+#include "support/temp_deck.h"
+
 namespace fs = std::filesystem;
+using pdamp::test::PngImage;
+using pdamp::test::read_png;
+using pdamp::test::run_pdamp;
+using pdamp::test::TempDir;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string err;
-};
+using Result = pdamp::test::BinaryResult;
 
-Result pdamp_plot(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = "env -u DISPLAY '" + std::string(PDAMP_BINARY) + "' plot " + args + " > /dev/null 2> '" +
-                              err.string() + "' < /dev/null";
-  const int raw = std::system(command.c_str());
-  std::ifstream in(err);
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
-}
+// `pdamp` with no display, as in CI.
+const pdamp::test::RunOptions kNoDisplay = pdamp::test::with_env("-u DISPLAY");
 
-// Two files of a decaying sine and its square; returns the folder.
-fs::path two_tables() {
-  const fs::path dir = fs::temp_directory_path() / ("pdamp_plot_command_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+Result pdamp_plot(const std::string& args, const fs::path& dir) { return run_pdamp("plot " + args, dir, kNoDisplay); }
+
+// Two files of a decaying sine and its square in `tmp`; returns the folder.
+fs::path two_tables(const TempDir& tmp) {
+  const fs::path& dir = tmp.path();
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
   std::ofstream a(dir / "a" / "table.csv"), b(dir / "b" / "table.csv");
@@ -55,7 +45,8 @@ fs::path two_tables() {
 
 TEST_CASE("plot command: columns of two CSV files, a text column ignored, PNG of the asked size with both colours",
           "[plot][viz]") {
-  const fs::path dir = two_tables();
+  const TempDir tmp;
+  const fs::path dir = two_tables(tmp);
   const fs::path png = dir / "u.png";
   const Result r =
       pdamp_plot("'" + (dir / "a" / "table.csv").string() + "' '" + (dir / "b" / "table.csv").string() +
@@ -63,28 +54,24 @@ TEST_CASE("plot command: columns of two CSV files, a text column ignored, PNG of
                  dir);
   INFO(r.err);
   REQUIRE(r.status == 0);
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(png.c_str());
-  reader->Update();
-  int dims[3];
-  reader->GetOutput()->GetDimensions(dims);
-  CHECK(dims[0] == 640);
-  CHECK(dims[1] == 400);
+  const PngImage image = read_png(png);
+  CHECK(image.width == 640);
+  CHECK(image.height == 400);
   // The palette's first two colours (blue, orange) are both drawn.
   int blue = 0, orange = 0;
-  for (int y = 0; y < dims[1]; ++y)
-    for (int x = 0; x < dims[0]; ++x) {
-      const auto* p = static_cast<unsigned char*>(reader->GetOutput()->GetScalarPointer(x, y, 0));
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const auto* p = image.pixel(x, y);
       blue += p[2] > 150 && p[0] < 60;
       orange += p[0] > 180 && p[2] < 60 && p[1] > 60 && p[1] < 140;
     }
   CHECK(blue > 200);
   CHECK(orange > 200);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("plot command: a missing column, no -o, a bad legend or a value <= 0 on a log axis exit 2", "[plot][viz]") {
-  const fs::path dir = two_tables();
+  const TempDir tmp;
+  const fs::path dir = two_tables(tmp);
   const std::string a = "'" + (dir / "a" / "table.csv").string() + "'";
   const std::string out = " -o '" + (dir / "x.png").string() + "'";
   Result r = pdamp_plot(a + " --x t --y v" + out, dir);
@@ -100,7 +87,6 @@ TEST_CASE("plot command: a missing column, no -o, a bad legend or a value <= 0 o
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("log"));
   CHECK(!fs::exists(dir / "x.png"));
-  fs::remove_all(dir);
 }
 
 namespace {
@@ -132,16 +118,12 @@ struct Png {
 Png look(const fs::path& png) {
   Png p;
   if (!fs::exists(png)) return p;
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(png.c_str());
-  reader->Update();
-  int dims[3];
-  reader->GetOutput()->GetDimensions(dims);
-  p.width = dims[0];
-  p.height = dims[1];
-  for (int y = 0; y < dims[1]; ++y)
-    for (int x = 0; x < dims[0]; ++x) {
-      const auto* c = static_cast<unsigned char*>(reader->GetOutput()->GetScalarPointer(x, y, 0));
+  const PngImage image = read_png(png);
+  p.width = image.width;
+  p.height = image.height;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const auto* c = image.pixel(x, y);
       p.coloured += (c[0] < 200 || c[1] < 200 || c[2] < 200);
     }
   return p;
@@ -151,17 +133,12 @@ Png look(const fs::path& png) {
 
 TEST_CASE("plot command: pdamp frf (up, down and measured) and pdamp ringdown write their figures with no display",
           "[plot][viz]") {
-  const fs::path dir = fs::temp_directory_path() / ("pdamp_post_figures_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const TempDir tmp;
+  const fs::path& dir = tmp.path();
   write_run(dir / "up", 1e-3, 2e-3);
   write_run(dir / "down", 1.1e-3, 1.9e-3);
-  std::ofstream(dir / "measured.csv") << "freq,amplitude\n20,0.9e-3\n25,3e-3\n30,2.1e-3\n";
-  const auto run = [&](const std::string& args) {
-    const std::string command = "env -u DISPLAY '" + std::string(PDAMP_BINARY) + "' " + args + " > '" +
-                                (dir / "out.txt").string() + "' 2>&1 < /dev/null";
-    const int raw = std::system(command.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  };
+  tmp.write("measured.csv", "freq,amplitude\n20,0.9e-3\n25,3e-3\n30,2.1e-3\n");
+  const auto run = [&](const std::string& args) { return run_pdamp(args, dir, kNoDisplay).status; };
   REQUIRE(run("frf '" + (dir / "up").string() + "' '" + (dir / "down").string() + "' --measured '" +
               (dir / "measured.csv").string() + "'") == 0);
   REQUIRE(run("ringdown '" + (dir / "up").string() + "' --node 9 --dof 2") == 0);
@@ -174,5 +151,4 @@ TEST_CASE("plot command: pdamp frf (up, down and measured) and pdamp ringdown wr
     CHECK(p.coloured > 5000);
     CHECK(p.coloured < 1200 * 800 / 2);
   }
-  fs::remove_all(dir);
 }

@@ -4,63 +4,30 @@
 // ctest RESOURCE_LOCK (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
-
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
+#include "support/png_image.h"
+#include "support/run_binary.h"
+#include "support/temp_deck.h"
+
 namespace fs = std::filesystem;
+using pdamp::test::PngImage;
+using pdamp::test::read_file;
+using pdamp::test::read_png;
+using pdamp::test::run_pdamp;
+using pdamp::test::TempDir;
+using pdamp::test::with_env;
 
 namespace {
 
-class Scratch {
- public:
-  Scratch() {
-    static std::atomic<int> counter{0};
-    const std::string name = "pdamp_render_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-    path_ = fs::temp_directory_path() / name;
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
+using Result = pdamp::test::BinaryResult;
 
- private:
-  fs::path path_;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs `ENV pdamp ARGS` with stdout and stderr captured in `dir`.
-Result pdamp(const std::string& env, const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = "env " + env + " '" + std::string(PDAMP_BINARY) + "' " + args + " > '" + out.string() +
-                              "' 2> '" + err.string() + "' < /dev/null";
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+// Runs `env ENV pdamp ARGS` with stdout and stderr captured in `dir`.
+Result run_in_env(const std::string& env, const std::string& args, const fs::path& dir) {
+  return run_pdamp(args, dir, with_env(env));
 }
 
 // 30 spheres in a box, no gravity: 26 at rest (the bottom of the speed scale) and 4 thrown at
@@ -74,9 +41,9 @@ const char* kDeck =
     "*CONTROL_TERMINATION\n2.0e-4\n*DATABASE_VTK\n1.0e-4\n*END\n";
 
 // Runs the deck; returns its output folder.
-fs::path frames(const Scratch& s) {
-  std::ofstream(s.path() / "box.k") << kDeck;
-  const Result r = pdamp("", "run '" + (s.path() / "box.k").string() + "'", s.path());
+fs::path frames(const TempDir& s) {
+  s.write("box.k", kDeck);
+  const Result r = run_in_env("", "run '" + (s.path() / "box.k").string() + "'", s.path());
   REQUIRE(r.status == 0);
   REQUIRE(fs::exists(s.path() / "box" / "frames.pvd"));
   return s.path() / "box";
@@ -91,20 +58,15 @@ struct Census {
 // Counts sphere colours left of the colour bar (which holds every colour of the scale itself).
 Census census(const fs::path& png) {
   REQUIRE(fs::exists(png));
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(png.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  const PngImage image = read_png(png);
   Census c;
-  int dims[3];
-  image->GetDimensions(dims);
-  c.width = dims[0];
-  c.height = dims[1];
-  c.components = image->GetNumberOfScalarComponents();
+  c.width = image.width;
+  c.height = image.height;
+  c.components = image.components;
   REQUIRE(c.components >= 3);
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width * 8 / 10; ++x) {
-      const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+      const auto* p = image.pixel(x, y);
       const int r = p[0], g = p[1], b = p[2];
       c.colours.insert(r << 16 | g << 8 | b);
       if (r > 35 && b > 45 && g * 2 < r) ++c.low;  // viridis 0: (0.27, 0.00, 0.33), shaded
@@ -117,9 +79,9 @@ Census census(const fs::path& png) {
 
 TEST_CASE("render: with no display, PNGs of the requested size with spheres in the speed colours",
           "[render][viz]") {
-  Scratch s;
+  TempDir s;
   const fs::path out = frames(s);
-  const Result r = pdamp("-u DISPLAY", "render '" + out.string() + "' --size 400x300", s.path());
+  const Result r = run_in_env("-u DISPLAY", "render '" + out.string() + "' --size 400x300", s.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("frames: 3") && Catch::Contains("size: 400x300") &&
@@ -143,10 +105,10 @@ TEST_CASE("render: with no display, PNGs of the requested size with spheres in t
 }
 
 TEST_CASE("render: --every K renders every K-th frame, named by its frame number", "[render][viz]") {
-  Scratch s;
+  TempDir s;
   const fs::path out = frames(s);
   // A DISPLAY that does not answer is as good as none.
-  const Result r = pdamp("DISPLAY=:4711", "render '" + out.string() + "' --every 2 --size 320x180", s.path());
+  const Result r = run_in_env("DISPLAY=:4711", "render '" + out.string() + "' --every 2 --size 320x180", s.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(fs::exists(out / "render" / "frame_000000.png"));
@@ -159,25 +121,26 @@ TEST_CASE("render: --every K renders every K-th frame, named by its frame number
 }
 
 TEST_CASE("render: bad requests exit 2 with a clear message and render nothing", "[render][viz]") {
-  Scratch s;
+  TempDir s;
   const fs::path out = frames(s);
   const std::string dir = "'" + out.string() + "'";
-  Result r = pdamp("-u DISPLAY", "render '" + (s.path() / "nowhere").string() + "'", s.path());
+  Result r = run_in_env("-u DISPLAY", "render '" + (s.path() / "nowhere").string() + "'", s.path());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("frames.pvd") && Catch::Contains("not found"));
-  r = pdamp("-u DISPLAY", "render " + dir + " --size 1280", s.path());
+  r = run_in_env("-u DISPLAY", "render " + dir + " --size 1280", s.path());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("--size"));
-  r = pdamp("-u DISPLAY", "render " + dir + " --every 0", s.path());
+  r = run_in_env("-u DISPLAY", "render " + dir + " --every 0", s.path());
   CHECK(r.status == 2);
-  r = pdamp("-u DISPLAY", "render " + dir + " --bogus 1", s.path());
+  r = run_in_env("-u DISPLAY", "render " + dir + " --bogus 1", s.path());
   CHECK(r.status == 2);
   // No ffmpeg on PATH: --movie is refused before anything is drawn.
-  r = pdamp("-u DISPLAY PATH=/nonexistent", "render " + dir + " --movie " + (s.path() / "m.mp4").string(), s.path());
+  r = run_in_env("-u DISPLAY PATH=/nonexistent", "render " + dir + " --movie " + (s.path() / "m.mp4").string(),
+                 s.path());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("ffmpeg"));
   // No display and no Xvfb either: said so, and VTK never opens a window (which would abort).
-  r = pdamp("-u DISPLAY PATH=/nonexistent", "render " + dir, s.path());
+  r = run_in_env("-u DISPLAY PATH=/nonexistent", "render " + dir, s.path());
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Catch::Contains("no X display") && Catch::Contains("Xvfb is not installed"));
   CHECK_FALSE(fs::exists(out / "render"));
@@ -188,17 +151,18 @@ TEST_CASE("render: --movie assembles the frames with ffmpeg where it is installe
     WARN("ffmpeg is not installed: --movie not exercised (the PNG tests above need nothing of it)");
     return;
   }
-  Scratch s;
+  TempDir s;
   // A quote in the folder's name: ffmpeg's frame list must quote the PNG paths.
   const fs::path out = s.path() / "it's here";
   fs::copy(frames(s), out, fs::copy_options::recursive);
   const fs::path movie = out / "movie.mp4";
-  const Result r = pdamp("-u DISPLAY", "render \"" + out.string() + "\" --size 321x181 --movie \"" + movie.string() +
-                                           "\" --fps 10", s.path());
+  const Result r = run_in_env(
+      "-u DISPLAY", "render \"" + out.string() + "\" --size 321x181 --movie \"" + movie.string() + "\" --fps 10",
+      s.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("movie: "));
-  const std::string bytes = slurp(movie);
+  const std::string bytes = read_file(movie);
   REQUIRE(bytes.size() > 1000);
   CHECK(bytes.substr(4, 4) == "ftyp");  // an MP4 file
   CHECK_FALSE(fs::exists(movie.string() + ".tmp"));
