@@ -1,5 +1,7 @@
 #include "model/model.h"
 
+#include "core/sphere.h"
+
 #include <cmath>
 
 namespace pdamp {
@@ -20,7 +22,7 @@ void index_by_id(const std::vector<T>& items, std::unordered_map<int, size_t>& i
 }  // namespace
 
 double mean_sphere_volume(double r0, double r1) {
-  if (r1 <= r0) return 4.0 / 3.0 * M_PI * r0 * r0 * r0;
+  if (r1 <= r0) return sphere_volume(r0);
   // E[r^3] for r uniform on [r0, r1] is (r1^4 - r0^4) / (4 (r1 - r0)).
   return 4.0 / 3.0 * M_PI * (std::pow(r1, 4) - std::pow(r0, 4)) / (4.0 * (r1 - r0));
 }
@@ -68,14 +70,14 @@ double Model::particle_mass(int part_id) const {
   const double rho = part_material(part_id).density;
   double volume = 0.0;
   for (const ParticleSphere& p : particles)
-    if (p.part == part_id) volume += 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
+    if (p.part == part_id) volume += sphere_volume(p.radius);
   return rho * volume;
 }
 
 double Model::particle_volume_in(int cavity_id) const {
   double volume = 0.0;
   for (const ParticleSphere& p : particles)
-    if (p.cavity == cavity_id) volume += 4.0 / 3.0 * M_PI * std::pow(p.radius, 3);
+    if (p.cavity == cavity_id) volume += sphere_volume(p.radius);
   return volume;
 }
 

@@ -1,5 +1,7 @@
 #include "model/particle_generator.h"
 
+#include "core/sphere.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -177,7 +179,6 @@ class CentreSampler {
   Vec3 axis_ = Vec3::UnitZ(), u_ = Vec3::UnitX(), v_ = Vec3::UnitY();
 };
 
-double sphere_volume(double r) { return 4.0 / 3.0 * M_PI * r * r * r; }
 
 std::string percent(double fraction) { return format_real(std::round(fraction * 1000) / 10) + " %"; }
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sphere.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
 #include "support/sine_fit.h"
@@ -32,7 +33,7 @@ using pdamp::test::SineFit;
 namespace {
 
 constexpr double kM = 1.0, kK = 4.0e4, kR = 0.01, kRho = 7860.0, kPreload = 5.0e-4;  // preload overlap / r
-const double kParticleMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kParticleMass = pdamp::sphere_mass(kRho, kR);
 
 // The master node (z free, on the spring and dashpot c), the box and the sphere at its centre.
 std::string damper(double c, double t_end, const std::string& extra) {

@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/sphere.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
 
@@ -29,7 +30,7 @@ using pdamp::test::num;
 namespace {
 
 constexpr double kR = 0.003, kRho = 7860.0;
-const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kMass = pdamp::sphere_mass(kRho, kR);
 
 // A deterministic, varied velocity of about `speed` for particle i.
 Vec3 velocity(int i, double speed) {

@@ -29,6 +29,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/sphere.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
 
@@ -53,7 +54,7 @@ struct RollingResult {
 
 // Launched at v0 along `direction` (a unit vector in the floor's plane).
 RollingResult roll(int tmodel, double mu, double v0, double gamt, const Vec3& direction) {
-  const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double m = pdamp::sphere_mass(kRho, kR);
   const double e_star = kE / (1.0 - kNu * kNu);
   const double d_static = std::pow(3.0 * m * kG / (4.0 * e_star * std::sqrt(kR)), 2.0 / 3.0);
   const double dt = 1e-7;

@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/sphere.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
 
@@ -37,7 +38,7 @@ using pdamp::test::num;
 namespace {
 
 constexpr double kRho = 7860.0, kE = 1.93e11, kNu = 0.29, kR = 0.001, kRc = 0.005, kG = 9.81, kOmega = 300.0;
-const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kMass = pdamp::sphere_mass(kRho, kR);
 const double kEStar = kE / (1.0 - kNu * kNu);  // against a rigid wall
 const double kREff = kR * kRc / (kRc - kR);
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "core/sphere.h"
 #include "support/run_deck.h"
 
 using pdamp::Vec3;
@@ -75,7 +76,7 @@ TEST_CASE("Hertz impact: sphere on sphere matches the closed form", "[verificati
     const ImpactResult r = measure(
         run, [&] { return 2 * kR - (run.x(3) - run.x(2)).norm(); }, [&] { return run.force(2).norm(); },
         [&] { return (run.v(2) - run.v(3)).norm(); });
-    const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+    const double m = pdamp::sphere_mass(kRho, kR);
     const double e_star = kE / (2.0 * (1.0 - kNu * kNu));
     check_against_hertz(r, m / 2, kR / 2, e_star, v);
   }
@@ -91,6 +92,6 @@ TEST_CASE("Hertz impact: sphere on a rigid flat wall matches the closed form", "
   const ImpactResult r = measure(
       run, [&] { return kR - (run.x(2).z() + 0.1); }, [&] { return run.force(2).norm(); },
       [&] { return run.v(2).norm(); });
-  const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double m = pdamp::sphere_mass(kRho, kR);
   check_against_hertz(r, m, kR, kE / (1.0 - kNu * kNu), v);  // the rigid wall: E* = E / (1 - nu^2)
 }

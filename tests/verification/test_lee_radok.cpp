@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/sphere.h"
 #include "support/run_deck.h"
 
 using pdamp::test::box_deck;
@@ -19,7 +20,7 @@ using pdamp::test::DeckRun;
 namespace {
 
 constexpr double kRho = 1200.0, kE0 = 3.0e9, kEinf = 1.0e9, kNu = 0.35, kR = 0.001, kV = 0.5;
-const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kMass = pdamp::sphere_mass(kRho, kR);
 
 double hertz_time(double e) {
   const double e_star = e / (1 - kNu * kNu);  // against a rigid wall

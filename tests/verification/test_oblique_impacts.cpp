@@ -35,6 +35,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/sphere.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
 
@@ -51,7 +52,7 @@ constexpr double kDt = 1e-7, kFineDt = 1e-9;
 constexpr double kAngles[] = {0, 15, 30, 45, 60, 75, 85, 89};
 
 double kinetic(const Vec3& v, const Vec3& omega) {
-  const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double m = pdamp::sphere_mass(kRho, kR);
   return 0.5 * m * v.squaredNorm() + 0.5 * (0.4 * m * kR * kR) * omega.squaredNorm();
 }
 
@@ -67,7 +68,7 @@ struct Impact {
 std::string contact_card(double mu, int tmodel, int nmodel, double dt) {
   // GAMT = 0.2 m_slip / dt with the pair's m_slip = m / 7 (the wall's is m / 3.5): a stable, monotone
   // explicit viscous force, as large as the step allows.
-  const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double m = pdamp::sphere_mass(kRho, kR);
   return "*CONTACT_PARTICLE\n" + num(mu) + ", " + num(mu) + ", " + std::to_string(tmodel) + ", " +
          num(0.2 * m / 7.0 / dt) + ", " + std::to_string(nmodel) + ", " + (nmodel == 2 ? "0.8" : "1.0") +
          "\n*CONTROL_TIMESTEP\n" + num(dt) + ", 1.0\n*CONTROL_TERMINATION\n1.0\n";

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/sphere.h"
 #include "contact/laws/restitution_damping.h"
 #include "support/run_deck.h"
 
@@ -65,7 +66,7 @@ double pdamp_wall_restitution(double cor, double v) {
 }  // namespace
 
 TEST_CASE("Hertz with restitution damping returns the target COR", "[verification][restitution]") {
-  const double m = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  const double m = pdamp::sphere_mass(kRho, kR);
   const double e_eff = kE / (1 - kNu * kNu);
   for (double cor : {0.6, 0.9}) {
     const double beta_free = -std::log(cor) / std::sqrt(std::log(cor) * std::log(cor) + M_PI * M_PI);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sphere.h"
 #include "support/curve_arithmetic.h"
 #include "support/deck_number.h"
 #include "support/run_deck.h"
@@ -25,7 +26,7 @@ using pdamp::test::num;
 namespace {
 
 constexpr double kRho = 1200.0, kNu = 0.35, kR = 0.001, kV = 0.5;
-const double kMass = kRho * 4.0 / 3.0 * M_PI * kR * kR * kR;
+const double kMass = pdamp::sphere_mass(kRho, kR);
 
 double hertz_time(double e) {
   const double e_star = e / (1 - kNu * kNu);  // against a rigid wall

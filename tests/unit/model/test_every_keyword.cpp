@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/sphere.h"
 #include "deck/deck_reader.h"
 
 namespace {
@@ -83,7 +84,7 @@ TEST_CASE("every keyword: particles and cavities", "[keywords]") {
   CHECK(g.first_node == 5000);
   CHECK(g.radius_max == 0.0006);
   CHECK(m.particle_count(1) == 11);
-  double volume = 4.0 / 3.0 * M_PI * std::pow(5e-4, 3);
+  double volume = pdamp::sphere_volume(5e-4);
   for (size_t k = 2; k < 12; ++k) {
     const pdamp::ParticleSphere& s = m.particles[k];
     CHECK(s.node == 5000 + static_cast<int>(k) - 2);
@@ -92,7 +93,7 @@ TEST_CASE("every keyword: particles and cavities", "[keywords]") {
     CHECK(s.radius <= 6e-4);
     CHECK(m.cavity(2)->holds_sphere(s.position, s.radius, 0.0));
     REQUIRE(m.node(s.node));  // generated spheres get nodes of their own
-    volume += 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+    volume += pdamp::sphere_volume(s.radius);
   }
   CHECK(m.particle_mass(1) == Approx(7800.0 * volume).epsilon(1e-12));
   const pdamp::Cavity& cyl = *m.cavity(2);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sphere.h"
 #include "model/loads.h"
 #include "solver/node_loads.h"
 #include "support/deck_number.h"
@@ -296,7 +297,7 @@ TEST_CASE("a curve load on a particle node: the free sphere's velocity is int F 
   // A sphere in the middle of a large box (it never reaches a wall), no gravity, pushed by a ramp
   // F = SF t (curve (0,0)-(1,1)) along x: v(T) = SF T^2 / (2 m).
   const double r = 0.001, rho = 7860.0, sf = 2.0e-3, T = 0.02, dt = 1.0e-6;
-  const double mass = rho * 4.0 / 3.0 * M_PI * r * r * r;
+  const double mass = pdamp::sphere_mass(rho, r);
   const std::string deck = pdamp::test::box_deck("*NODE\n2, 0.0, 0.0, 0.0\n*PARTICLE_SPHERE\n2, 1, 0.001\n*DEFINE_CURVE\n5\n0.0, 0.0\n1.0, 1.0\n"
                                                  "*LOAD_NODE_POINT\n2, 1, 5, " + num(sf) + "\n*CONTROL_TIMESTEP\n" + num(dt) +
                                                  ",\n*CONTROL_TERMINATION\n" + num(T) + ",\n");
