@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libmetis-dev libhdf5-dev hdf5-tools
-          libvtk9-dev catch2 libopenmpi-dev openmpi-bin xvfb xauth libgl1-mesa-dri)
+          libvtk9-dev catch2 libopenmpi-dev openmpi-bin xvfb xauth libgl1-mesa-dri clang-format-14)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -31,3 +31,7 @@ if(render_test_sources)
   add_dependencies(render_tests pdamp)
   catch_discover_tests(render_tests PROPERTIES RESOURCE_LOCK xvfb)
 endif()
+
+# The code stays in the repository's one format (.clang-format; scripts/format.sh rewrites it).
+add_test(NAME "format: every C++ source is formatted by .clang-format"
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)

@@ -1,8 +1,8 @@
 #include "viz/frame_series.h"
 
+#include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
-#include <vtkNew.h>
 
 #include <cstring>
 #include <filesystem>
@@ -17,8 +17,7 @@ namespace fs = std::filesystem;
 
 std::vector<FrameFiles> read_frame_series(const std::string& out_dir) {
   const fs::path pvd = fs::path(out_dir) / "frames.pvd";
-  if (!fs::exists(pvd))
-    throw InputError("render: " + pvd.string() + " not found (does the deck have *DATABASE_VTK?)");
+  if (!fs::exists(pvd)) throw InputError("render: " + pvd.string() + " not found (does the deck have *DATABASE_VTK?)");
   vtkNew<vtkXMLDataParser> parser;
   ErrorCatcher errors(parser);
   parser->SetFileName(pvd.c_str());

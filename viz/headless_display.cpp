@@ -71,7 +71,7 @@ void HeadlessDisplay::start_xvfb(int width, int height) {
   const std::string xvfb = find_on_path("Xvfb");
   if (xvfb.empty())
     throw InputError("render: no X display (DISPLAY is " + std::string(had_display_ ? "not answering" : "unset") +
-                   ") and Xvfb is not installed (apt-get install xvfb)");
+                     ") and Xvfb is not installed (apt-get install xvfb)");
   char log_path[] = "/tmp/pdamp_xvfb_XXXXXX";
   const int log_fd = ::mkstemp(log_path);
   int ready[2];
@@ -93,8 +93,8 @@ void HeadlessDisplay::start_xvfb(int width, int height) {
     ::dup2(log_fd >= 0 ? log_fd : null_fd, 1);
     ::dup2(log_fd >= 0 ? log_fd : null_fd, 2);
     ::setsid();  // a terminal's Ctrl-C reaches pdamp, which then stops the server itself
-    std::vector<std::string> args = {xvfb,      "-displayfd", fd_text, "-screen", "0",
-                                     screen,    "-nolisten",  "tcp",   "-noreset"};
+    std::vector<std::string> args = {xvfb,   "-displayfd", fd_text, "-screen", "0",
+                                     screen, "-nolisten",  "tcp",   "-noreset"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -121,8 +121,10 @@ void HeadlessDisplay::start_xvfb(int width, int height) {
     const ssize_t got = ::read(ready[0], buffer, sizeof buffer);
     if (got <= 0) break;  // the server exited
     for (ssize_t i = 0; i < got; ++i) {
-      if (buffer[i] == '\n') done = true;
-      else if (!done) number += buffer[i];
+      if (buffer[i] == '\n')
+        done = true;
+      else if (!done)
+        number += buffer[i];
     }
   }
   ::close(ready[0]);
@@ -143,8 +145,10 @@ HeadlessDisplay::~HeadlessDisplay() {
   if (xvfb_ > 0) {
     ::kill(xvfb_, SIGTERM);
     ::waitpid(xvfb_, nullptr, 0);
-    if (had_display_) ::setenv("DISPLAY", saved_display_.c_str(), 1);
-    else ::unsetenv("DISPLAY");
+    if (had_display_)
+      ::setenv("DISPLAY", saved_display_.c_str(), 1);
+    else
+      ::unsetenv("DISPLAY");
   }
 }
 

@@ -43,11 +43,11 @@ void assemble_movie(const std::string& ffmpeg, const std::vector<std::string>& f
   const std::string tmp = movie + ".tmp";
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.9g", fps);
-  std::vector<std::string> args = {ffmpeg, "-y", "-loglevel", "error", "-f", "concat", "-safe", "0",
-                                   "-i", list.string(),
+  std::vector<std::string> args = {ffmpeg, "-y", "-loglevel", "error", "-f", "concat", "-safe", "0", "-i",
+                                   list.string(),
                                    // H.264 with yuv420p needs even sizes; pad by a pixel if odd.
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-r", rate, "-c:v", "libx264",
-                                   "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp};
+                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-r", rate, "-c:v", "libx264", "-pix_fmt",
+                                   "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

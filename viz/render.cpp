@@ -138,8 +138,9 @@ RenderReport render_frames(const RenderOptions& options) {
   if (!options.movie.empty()) {
     ffmpeg = find_on_path("ffmpeg");
     if (ffmpeg.empty())
-      throw InputError("render: --movie needs ffmpeg, which is not installed (apt-get install ffmpeg); "
-                       "the PNG frames alone need nothing more");
+      throw InputError(
+          "render: --movie needs ffmpeg, which is not installed (apt-get install ffmpeg); "
+          "the PNG frames alone need nothing more");
   }
   const std::vector<FrameFiles> series = read_frame_series(options.out_dir);
   std::vector<size_t> chosen;

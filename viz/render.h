@@ -10,19 +10,19 @@ struct RenderOptions {
   int every = 1;        ///< render frames 0, K, 2K, ...
   int width = 1280;     ///< image size, pixels
   int height = 720;
-  std::string movie;    ///< when not empty: an MP4 assembled from the PNGs with ffmpeg
-  double fps = 25.0;    ///< movie frames per second
+  std::string movie;  ///< when not empty: an MP4 assembled from the PNGs with ffmpeg
+  double fps = 25.0;  ///< movie frames per second
 };
 
 struct RenderReport {
-  int frames = 0;                ///< PNGs written
-  std::string folder;            ///< where: OUT_DIR/render
-  double seconds = 0.0;          ///< wall time of the whole command
+  int frames = 0;                     ///< PNGs written
+  std::string folder;                 ///< where: OUT_DIR/render
+  double seconds = 0.0;               ///< wall time of the whole command
   double first_frame_seconds = 0;     ///< the first frame, which also compiles the shaders
   double seconds_per_frame = 0;       ///< reading, drawing and writing one later frame (mean)
   double draw_seconds_per_frame = 0;  ///< of which drawing and writing the PNG
-  std::string display;           ///< the X display used
-  bool started_xvfb = false;     ///< whether a private Xvfb was started for it
+  std::string display;                ///< the X display used
+  bool started_xvfb = false;          ///< whether a private Xvfb was started for it
 };
 
 /// Writes `OUT_DIR/render/frame_NNNNNN.png` (NNNNNN: the frame's place in frames.pvd, the same

@@ -77,11 +77,16 @@ class TokenReader {
 
 const char* status_text(RowStatus status) {
   switch (status) {
-    case RowStatus::Ok: return "ok";
-    case RowStatus::Failed: return "failed";
-    case RowStatus::InputError: return "input error";
-    case RowStatus::Interrupted: return "interrupted";
-    case RowStatus::NotRun: return "not run";
+    case RowStatus::Ok:
+      return "ok";
+    case RowStatus::Failed:
+      return "failed";
+    case RowStatus::InputError:
+      return "input error";
+    case RowStatus::Interrupted:
+      return "interrupted";
+    case RowStatus::NotRun:
+      return "not run";
   }
   return "not run";
 }

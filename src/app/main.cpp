@@ -8,10 +8,10 @@
 #include "app/plot_command.h"
 #include "app/ringdown_command.h"
 #include "app/run_command.h"
+#include "contact/contact_laws.h"
 #include "core/error.h"
 #include "core/text.h"
 #include "deck/deck_reader.h"
-#include "contact/contact_laws.h"
 #include "model/model_summary.h"
 #include "viz/render.h"
 

@@ -99,8 +99,9 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
   if (o.hdf5_interval > 0)
     schedule.add(make_hdf5_writer(model, out_dir, PDAMP_VERSION, resume_count(restart, "hdf5")), "hdf5");
   if (o.restart_interval > 0)
-    schedule.add(make_restart_writer(model, out_dir, schedule, fingerprint, std::max(0LL, resume_count(restart, "restart"))),
-                 "restart");
+    schedule.add(
+        make_restart_writer(model, out_dir, schedule, fingerprint, std::max(0LL, resume_count(restart, "restart"))),
+        "restart");
   if (restart) schedule.restore(restart->schedule);
 }
 
@@ -114,7 +115,8 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
   schedule.close(RunEnd::Interrupted);
   const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
   const std::string when = "t = " + format_real(solver.time());
-  log.line("Stopped by " + name + " at " + when + " (step " + std::to_string(solver.steps()) + "); restart file " + path);
+  log.line("Stopped by " + name + " at " + when + " (step " + std::to_string(solver.steps()) + "); restart file " +
+           path);
   log.performance(solver, wall_seconds);
   throw RunInterrupted("stopped by " + name + " at " + when + "; continue with --restart " + path, 128 + signal);
 }

@@ -88,8 +88,8 @@ ContactLaws select_contact_laws(const Model& model) {
                        "NMODEL " + std::to_string(s.normal_model) + " is not a normal contact law; the laws are " +
                            known(registered_normal_laws()));
     throw InputError(s.where, "CONTACT_PARTICLE", "TMODEL",
-                     "TMODEL " + std::to_string(s.tangential_model) + " is not a tangential contact law; the laws are " +
-                         known(registered_tangential_laws()));
+                     "TMODEL " + std::to_string(s.tangential_model) +
+                         " is not a tangential contact law; the laws are " + known(registered_tangential_laws()));
   }
   validate_all(model, s.tangential_model, TangentialLaws{});
   validate_all(model, s.normal_model, NormalLaws{});

@@ -21,19 +21,18 @@ namespace pdamp {
 
 /// The kernel's own slots in every contact's history.
 struct HistorySlot {
-  static constexpr int kNormalForce = 0;      ///< [0..2] normal force on i at the last step
-  static constexpr int kTangentialForce = 3;  ///< [3..5] tangential force on i at the last step
-  static constexpr int kNormalEnergy = 6;     ///< elastic energy the normal law holds
-  static constexpr int kTangentialEnergy = 7; ///< elastic energy the tangential law holds
-  static constexpr int kCount = 8;            ///< the laws' history starts here
+  static constexpr int kNormalForce = 0;       ///< [0..2] normal force on i at the last step
+  static constexpr int kTangentialForce = 3;   ///< [3..5] tangential force on i at the last step
+  static constexpr int kNormalEnergy = 6;      ///< elastic energy the normal law holds
+  static constexpr int kTangentialEnergy = 7;  ///< elastic energy the tangential law holds
+  static constexpr int kCount = 8;             ///< the laws' history starts here
 };
 constexpr int kWorkSlots = HistorySlot::kCount;
 
 /// Names of the kernel's slots, in order.
 inline std::vector<std::string> kernel_slot_names() {
-  return {"normal force x",  "normal force y",     "normal force z",
-          "tangential force x", "tangential force y", "tangential force z",
-          "normal stored energy", "tangential stored energy"};
+  return {"normal force x",     "normal force y",     "normal force z",       "tangential force x",
+          "tangential force y", "tangential force z", "normal stored energy", "tangential stored energy"};
 }
 
 /// Work absorbed by contacts so far, by mechanism (energy).
@@ -45,7 +44,7 @@ struct ContactWork {
 struct ContactWatch {
   double worst_overlap = 0.0;  ///< overlap / smaller radius, recorded only beyond the context's limit
   int worst_i = -1, worst_j = -1, worst_wall = -1;
-  int escaped = -1;            ///< a particle whose centre crossed a wall, or -1
+  int escaped = -1;  ///< a particle whose centre crossed a wall, or -1
   int escaped_wall = -1;
 };
 
@@ -101,8 +100,8 @@ struct ForceKernel {
     }
   }
 
-  [[gnu::flatten]] static void pairs(ParticleState& p, std::vector<PairEntry>& list, ContactStore& store, const ContactContext& ctx,
-                    ContactWork& work, ContactWatch& watch) {
+  [[gnu::flatten]] static void pairs(ParticleState& p, std::vector<PairEntry>& list, ContactStore& store,
+                                     const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
     const std::vector<MaterialPair>& table = *ctx.pp_table;
     const double dt = ctx.dt;
     for (PairEntry& e : list) {
@@ -135,8 +134,8 @@ struct ForceKernel {
       c.radius = p.radius[i] * p.radius[j] / rsum;
       c.mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       if constexpr (Tangential::kNeedsSlipMass)
-        c.slip_mass = 1.0 / (p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] +
-                             arm_j * arm_j * p.inv_inertia[j]);
+        c.slip_mass =
+            1.0 / (p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] + arm_j * arm_j * p.inv_inertia[j]);
       c.dt = dt;
       c.contact_radius = std::sqrt(c.radius * c.overlap);
       const MaterialPair& mp = table[static_cast<size_t>(p.material[i] * ctx.material_count + p.material[j])];
@@ -151,8 +150,8 @@ struct ForceKernel {
     }
   }
 
-  [[gnu::flatten]] static void walls(ParticleState& p, std::vector<WallEntry>& list, ContactStore& store, const ContactContext& ctx,
-                    ContactWork& work, ContactWatch& watch) {
+  [[gnu::flatten]] static void walls(ParticleState& p, std::vector<WallEntry>& list, ContactStore& store,
+                                     const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
     if (!ctx.has_facets) {  // boxes and cylinders: every contact stands on its own
       for (WallEntry& e : list) {
         const size_t i = static_cast<size_t>(e.i);
@@ -171,7 +170,8 @@ struct ForceKernel {
       const size_t i = static_cast<size_t>(list[first].i);
       for (size_t q = first; q < last; ++q) {
         const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(list[q].wall)];
-        geometry[q - first] = wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]);
+        geometry[q - first] =
+            wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]);
       }
       drop_facet_duplicates(p.x[i], p.radius[i], geometry);
       for (size_t q = first; q < last; ++q) contact_wall(p, list[q], geometry[q - first], store, ctx, work, watch);
@@ -208,8 +208,9 @@ struct ForceKernel {
     return buffer;
   }
 
-  [[gnu::always_inline]] static void contact_wall(ParticleState& p, WallEntry& e, const WallContact& g, ContactStore& store,
-                           const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
+  [[gnu::always_inline]] static void contact_wall(ParticleState& p, WallEntry& e, const WallContact& g,
+                                                  ContactStore& store, const ContactContext& ctx, ContactWork& work,
+                                                  ContactWatch& watch) {
     const std::vector<MaterialPair>& table = *ctx.pw_table;
     const double dt = ctx.dt;
     {

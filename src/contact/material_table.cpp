@@ -14,7 +14,7 @@ struct Side {
   double instantaneous = kInfinite;  // E0 / (1 - nu^2)
   double long_term = kInfinite;      // Einf / (1 - nu^2)
   double tau = 0.0;
-  double shear_compliance = 0.0;     // 2 (2 - nu)(1 + nu) / E
+  double shear_compliance = 0.0;  // 2 (2 - nu)(1 + nu) / E
 };
 
 Side side_of(const Material& m) {

@@ -10,7 +10,7 @@
 namespace pdamp {
 
 struct MaterialTable {
-  std::vector<int> ids;                 ///< material id of each index
+  std::vector<int> ids;                         ///< material id of each index
   std::vector<MaterialPair> particle_particle;  ///< [a * n + b]
   std::vector<MaterialPair> particle_wall;      ///< [particle material * n + wall material]
 

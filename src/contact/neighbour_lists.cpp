@@ -48,7 +48,8 @@ struct CellGrid {
     for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     index.resize(x.size());
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (size_t k = 0; k < x.size(); ++k) index[static_cast<size_t>(fill[static_cast<size_t>(cells[k])]++)] = static_cast<int>(k);
+    for (size_t k = 0; k < x.size(); ++k)
+      index[static_cast<size_t>(fill[static_cast<size_t>(cells[k])]++)] = static_cast<int>(k);
   }
 };
 
@@ -65,7 +66,7 @@ std::uint64_t NeighbourLists::wall_key(int node, int wall) {
 }
 
 void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& wall_primitives,
-                          const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store) {
+                           const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store) {
   // Remember where every active contact's history is, by node ids.
   std::unordered_map<std::uint64_t, int> carried;
   for (const PairEntry& e : pairs)
@@ -113,9 +114,8 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
   }
   // The grid visits cells in a fixed order, but sort anyway so the list (and the summation order of
   // forces) depends only on the particle order.
-  std::sort(pairs.begin(), pairs.end(), [](const PairEntry& a, const PairEntry& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  std::sort(pairs.begin(), pairs.end(),
+            [](const PairEntry& a, const PairEntry& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   for (PairEntry& e : pairs) e.slot = take(pair_key(e.i_node, e.j_node));
 
   walls.clear();

@@ -14,14 +14,14 @@
 namespace pdamp {
 
 struct PairEntry {
-  int i = 0, j = 0;   ///< particle indices; node_id[i] < node_id[j], whatever the particle order
-  int slot = -1;      ///< history slot, -1 while not touching
+  int i = 0, j = 0;            ///< particle indices; node_id[i] < node_id[j], whatever the particle order
+  int slot = -1;               ///< history slot, -1 while not touching
   int i_node = 0, j_node = 0;  ///< their node ids, which survive a reorder
 };
 
 struct WallEntry {
-  int i = 0;          ///< particle index
-  int wall = 0;       ///< wall primitive index
+  int i = 0;     ///< particle index
+  int wall = 0;  ///< wall primitive index
   int slot = -1;
   int i_node = 0;
 };

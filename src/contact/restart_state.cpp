@@ -1,7 +1,6 @@
 // Restart support of the contact side: ContactStore and NeighbourLists state (their state structs sit beside them).
 #include "contact/contact_store.h"
 #include "contact/neighbour_lists.h"
-
 #include "core/error.h"
 
 namespace pdamp {

@@ -15,8 +15,8 @@ enum class WallKind { Plane, CylinderInside, Triangle };
 
 struct WallPrimitive {
   WallKind kind = WallKind::Plane;
-  int cavity = 0;       ///< index into the run's cavities
-  int material = 0;     ///< index into the run's material table
+  int cavity = 0;              ///< index into the run's cavities
+  int material = 0;            ///< index into the run's material table
   Vec3 point = Vec3::Zero();   ///< plane: a point on it; cylinder: the centre of the axis
   Vec3 normal = Vec3::Zero();  ///< plane: unit normal pointing into the cavity; cylinder: unit axis
   double radius = 0.0;         ///< cylinder: inner radius
@@ -26,10 +26,10 @@ struct WallPrimitive {
 
 /// Where a sphere meets a wall.
 struct WallContact {
-  double overlap = 0.0;        ///< > 0 when touching, length
-  Vec3 normal = Vec3::Zero();  ///< unit, from the sphere's centre towards the wall
-  double curvature_radius = 0.0;  ///< > 0 for the concave inside of a cylinder, 0 for flat
-  double depth = 0.0;          ///< how far the centre lies inside the wall's free side (< 0: escaped)
+  double overlap = 0.0;            ///< > 0 when touching, length
+  Vec3 normal = Vec3::Zero();      ///< unit, from the sphere's centre towards the wall
+  double curvature_radius = 0.0;   ///< > 0 for the concave inside of a cylinder, 0 for flat
+  double depth = 0.0;              ///< how far the centre lies inside the wall's free side (< 0: escaped)
   bool on_facet_boundary = false;  ///< triangle: the closest point is on an edge or vertex, not inside
 };
 
@@ -67,7 +67,6 @@ inline WallContact wall_contact(const WallPrimitive& w, const Vec3& x, double r)
   }
   return contact;
 }
-
 
 /// The primitives of every cavity of the model, with `cavity` set to the cavity's index and
 /// `material` to the index `material_index` gives for the cavity's wall material id.

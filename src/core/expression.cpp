@@ -222,8 +222,7 @@ class ExpressionParser {
     if (arity < f.min_arity || (f.max_arity >= 0 && arity > f.max_arity)) {
       pos_ = start;
       fail(upper + " takes " +
-           (f.max_arity < 0 ? "at least " + std::to_string(f.min_arity)
-                            : std::to_string(f.min_arity)) +
+           (f.max_arity < 0 ? "at least " + std::to_string(f.min_arity) : std::to_string(f.min_arity)) +
            " argument(s), not " + std::to_string(arity));
     }
     out_->push_back({Expression::Code::Function, 0.0, index, arity});
@@ -231,9 +230,12 @@ class ExpressionParser {
   void check_stack_depth(const Expression& e) {
     int depth = 0;
     for (const Expression::Op& op : e.program_) {
-      if (op.code == Expression::Code::Constant || op.code == Expression::Code::Variable) ++depth;
-      else if (op.code == Expression::Code::Function) depth -= op.arity - 1;
-      else if (op.code != Expression::Code::Negate) --depth;
+      if (op.code == Expression::Code::Constant || op.code == Expression::Code::Variable)
+        ++depth;
+      else if (op.code == Expression::Code::Function)
+        depth -= op.arity - 1;
+      else if (op.code != Expression::Code::Negate)
+        --depth;
       if (depth > Expression::kMaxStack) {
         pos_ = 0;
         fail("the expression nests too deeply");
@@ -262,14 +264,35 @@ double Expression::evaluate(const double* variables) const {
   int top = 0;
   for (const Op& op : program_) {
     switch (op.code) {
-      case Code::Constant: stack[top++] = op.value; break;
-      case Code::Variable: stack[top++] = variables[op.index]; break;
-      case Code::Negate: stack[top - 1] = -stack[top - 1]; break;
-      case Code::Add: --top; stack[top - 1] += stack[top]; break;
-      case Code::Subtract: --top; stack[top - 1] -= stack[top]; break;
-      case Code::Multiply: --top; stack[top - 1] *= stack[top]; break;
-      case Code::Divide: --top; stack[top - 1] /= stack[top]; break;
-      case Code::Power: --top; stack[top - 1] = std::pow(stack[top - 1], stack[top]); break;
+      case Code::Constant:
+        stack[top++] = op.value;
+        break;
+      case Code::Variable:
+        stack[top++] = variables[op.index];
+        break;
+      case Code::Negate:
+        stack[top - 1] = -stack[top - 1];
+        break;
+      case Code::Add:
+        --top;
+        stack[top - 1] += stack[top];
+        break;
+      case Code::Subtract:
+        --top;
+        stack[top - 1] -= stack[top];
+        break;
+      case Code::Multiply:
+        --top;
+        stack[top - 1] *= stack[top];
+        break;
+      case Code::Divide:
+        --top;
+        stack[top - 1] /= stack[top];
+        break;
+      case Code::Power:
+        --top;
+        stack[top - 1] = std::pow(stack[top - 1], stack[top]);
+        break;
       case Code::Function:
         top -= op.arity;
         stack[top] = kFunctions[op.index].apply(stack + top, op.arity);

@@ -13,20 +13,41 @@
 
 namespace pdamp {
 
-enum class Phase { Integrate, Cavities, Neighbours, ClearForces, Contacts, Structure, Velocities, Checks, Outputs, Count };
+enum class Phase {
+  Integrate,
+  Cavities,
+  Neighbours,
+  ClearForces,
+  Contacts,
+  Structure,
+  Velocities,
+  Checks,
+  Outputs,
+  Count
+};
 
 inline const char* phase_name(Phase p) {
   switch (p) {
-    case Phase::Integrate: return "integrate positions";
-    case Phase::Cavities: return "move cavities";
-    case Phase::Neighbours: return "neighbour lists";
-    case Phase::ClearForces: return "clear forces + body loads";
-    case Phase::Contacts: return "contact forces";
-    case Phase::Structure: return "structure and loads";
-    case Phase::Velocities: return "integrate velocities";
-    case Phase::Checks: return "failure checks";
-    case Phase::Outputs: return "outputs";
-    case Phase::Count: break;
+    case Phase::Integrate:
+      return "integrate positions";
+    case Phase::Cavities:
+      return "move cavities";
+    case Phase::Neighbours:
+      return "neighbour lists";
+    case Phase::ClearForces:
+      return "clear forces + body loads";
+    case Phase::Contacts:
+      return "contact forces";
+    case Phase::Structure:
+      return "structure and loads";
+    case Phase::Velocities:
+      return "integrate velocities";
+    case Phase::Checks:
+      return "failure checks";
+    case Phase::Outputs:
+      return "outputs";
+    case Phase::Count:
+      break;
   }
   return "?";
 }

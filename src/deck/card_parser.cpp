@@ -143,9 +143,9 @@ ParsedBlock parse_block(const KeywordBlock& block, const KeywordSpec& spec, Para
       parsed.head_.push_back(parse_card(DeckLine{"", block.where}, card, spec.name, parameters, parsed.ignored_));
     } else {
       const std::string first = card.fields.empty() ? std::string("a card") : card.fields[0].name;
-      throw InputError(lines.empty() ? block.where : lines.back().where, spec.name, "",
-                       "the block ends where card " + std::to_string(parsed.head_.size() + 1) + " (" + first +
-                           " ...) is required");
+      throw InputError(
+          lines.empty() ? block.where : lines.back().where, spec.name, "",
+          "the block ends where card " + std::to_string(parsed.head_.size() + 1) + " (" + first + " ...) is required");
     }
   }
   while (next < lines.size()) {
@@ -162,8 +162,8 @@ ParsedBlock parse_block(const KeywordBlock& block, const KeywordSpec& spec, Para
     for (const CardSpec& card : spec.repeat) {
       if (next >= lines.size())
         throw InputError(lines.back().where, spec.name, "",
-                         "the block ends in the middle of a record: card " + std::to_string(group.size() + 1) +
-                             " of " + std::to_string(spec.repeat.size()) + " is missing");
+                         "the block ends in the middle of a record: card " + std::to_string(group.size() + 1) + " of " +
+                             std::to_string(spec.repeat.size()) + " is missing");
       group.push_back(parse_card(lines[next++], card, spec.name, parameters, parsed.ignored_));
     }
     parsed.groups_.push_back(std::move(group));

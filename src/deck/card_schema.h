@@ -17,16 +17,14 @@ struct Bounds {
   bool min_open = false;
   bool max_open = false;
 
-  bool contains(double v) const {
-    return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
-  }
+  bool contains(double v) const { return (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max); }
   std::string describe() const;  // e.g. "> 0", "in [0, 0.5)"
 };
 
-Bounds positive();                          // > 0
-Bounds non_negative();                      // >= 0
-Bounds between(double lo, double hi);       // [lo, hi]
-Bounds half_open(double lo, double hi);     // [lo, hi)
+Bounds positive();                       // > 0
+Bounds non_negative();                   // >= 0
+Bounds between(double lo, double hi);    // [lo, hi]
+Bounds half_open(double lo, double hi);  // [lo, hi)
 
 struct FieldSpec {
   std::string name;
@@ -35,7 +33,7 @@ struct FieldSpec {
   Bounds bounds;
   std::string dimension;  // "length", "mass/length^3", "1" ..., for the manual
   std::string meaning;
-  bool ignored = false;   // an LS-DYNA field pdamp accepts and ignores (noted in the log)
+  bool ignored = false;  // an LS-DYNA field pdamp accepts and ignores (noted in the log)
 };
 
 struct CardSpec {
@@ -44,9 +42,9 @@ struct CardSpec {
       : fields(std::move(card_fields)), widths(std::move(field_widths)) {}
 
   std::vector<FieldSpec> fields;
-  std::vector<int> widths;  // fixed-format widths; empty: 10 per field
-  bool text = false;        // the whole line is one Text field, never split at commas
-  bool optional = false;    // may be left out (defaults apply); only in a keyword's head cards
+  std::vector<int> widths;       // fixed-format widths; empty: 10 per field
+  bool text = false;             // the whole line is one Text field, never split at commas
+  bool optional = false;         // may be left out (defaults apply); only in a keyword's head cards
   bool last_takes_rest = false;  // the last field runs to the end of the line, commas included
 
   int width(size_t field) const { return widths.empty() ? 10 : widths[field]; }
@@ -57,11 +55,11 @@ class ModelBuilder;
 using KeywordHandler = void (*)(const ParsedBlock& block, ModelBuilder& model);
 
 struct KeywordSpec {
-  std::string name;               // without '*', upper case
-  std::string summary;            // one line for --help and the manual
-  std::vector<CardSpec> head;     // read once, in order
-  std::vector<CardSpec> repeat;   // then read as a group, again and again, to the end of the block
-  bool unique = false;            // at most one such keyword in a deck
+  std::string name;              // without '*', upper case
+  std::string summary;           // one line for --help and the manual
+  std::vector<CardSpec> head;    // read once, in order
+  std::vector<CardSpec> repeat;  // then read as a group, again and again, to the end of the block
+  bool unique = false;           // at most one such keyword in a deck
   KeywordHandler handler = nullptr;
 };
 

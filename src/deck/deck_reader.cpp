@@ -6,8 +6,8 @@
 #include "core/text.h"
 #include "deck/card_parser.h"
 #include "deck/keyword_table.h"
-#include "deck/parameters.h"
 #include "deck/model_builder.h"
+#include "deck/parameters.h"
 
 namespace pdamp {
 namespace {

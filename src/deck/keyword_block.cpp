@@ -59,7 +59,7 @@ class DeckFileReader {
           throw InputError(where, name, "", "the deck must start with *KEYWORD");
         seen_any_keyword = true;
         if (name == "KEYWORD") continue;  // also allowed at the top of an included file
-        if (name == "END") break;  // text after *END is ignored (in an include: the rest of that file)
+        if (name == "END") break;         // text after *END is ignored (in an include: the rest of that file)
         if (name == "INCLUDE") {
           in_include = true;
           include_named = false;
@@ -76,12 +76,12 @@ class DeckFileReader {
         include(trim(raw), where, path);
         continue;
       }
-      if (!in_block)
-        throw InputError(where, "", "", "data line before any keyword: '" + trim(raw) + "'");
+      if (!in_block) throw InputError(where, "", "", "data line before any keyword: '" + trim(raw) + "'");
       blocks.back().lines.push_back({raw, where});
     }
     close_include();
-    if (is_main && !seen_any_keyword) throw InputError(SourceLocation{shown, 1}, "KEYWORD", "", "the deck has no *KEYWORD card (is this a deck?)");
+    if (is_main && !seen_any_keyword)
+      throw InputError(SourceLocation{shown, 1}, "KEYWORD", "", "the deck has no *KEYWORD card (is this a deck?)");
     stack_.pop_back();
   }
 

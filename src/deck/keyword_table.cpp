@@ -7,26 +7,53 @@ namespace pdamp {
 const std::vector<KeywordSpec>& keyword_table() {
   static const std::vector<KeywordSpec> table = {
       // Deck and control
-      title_keyword(), units_keyword(), parameter_keyword(), parameter_expression_keyword(),
-      control_termination_keyword(), control_timestep_keyword(), control_particle_keyword(),
+      title_keyword(),
+      units_keyword(),
+      parameter_keyword(),
+      parameter_expression_keyword(),
+      control_termination_keyword(),
+      control_timestep_keyword(),
+      control_particle_keyword(),
       control_temperature_keyword(),
       // Structure
-      node_keyword(), element_mass_keyword(), element_spring_ground_keyword(), element_spring_keyword(),
-      boundary_spc_node_keyword(), boundary_prescribed_motion_node_keyword(),
+      node_keyword(),
+      element_mass_keyword(),
+      element_spring_ground_keyword(),
+      element_spring_keyword(),
+      boundary_spc_node_keyword(),
+      boundary_prescribed_motion_node_keyword(),
       // Materials and parts
-      mat_elastic_keyword(), mat_viscoelastic_maxwell3_keyword(), mat_rigid_keyword(),
-      mat_add_temperature_curves_keyword(), part_keyword(),
+      mat_elastic_keyword(),
+      mat_viscoelastic_maxwell3_keyword(),
+      mat_rigid_keyword(),
+      mat_add_temperature_curves_keyword(),
+      part_keyword(),
       // Particles and contact
-      particle_sphere_keyword(), particle_generate_keyword(), contact_particle_keyword(),
+      particle_sphere_keyword(),
+      particle_generate_keyword(),
+      contact_particle_keyword(),
       // Cavities
-      cavity_cylinder_keyword(), cavity_box_keyword(), element_shell_keyword(), constrained_rigid_surface_keyword(),
+      cavity_cylinder_keyword(),
+      cavity_box_keyword(),
+      element_shell_keyword(),
+      constrained_rigid_surface_keyword(),
       // Loads, curves, initial conditions
-      load_body_gravity_keyword(), load_body_centrifugal_keyword(), load_node_sine_keyword(),
-      load_node_sweep_keyword(), load_node_point_keyword(), define_curve_keyword(), define_curve_function_keyword(),
-      initial_velocity_node_keyword(), initial_displacement_node_keyword(),
+      load_body_gravity_keyword(),
+      load_body_centrifugal_keyword(),
+      load_node_sine_keyword(),
+      load_node_sweep_keyword(),
+      load_node_point_keyword(),
+      define_curve_keyword(),
+      define_curve_function_keyword(),
+      initial_velocity_node_keyword(),
+      initial_displacement_node_keyword(),
       // Output
-      database_history_node_keyword(), database_nodout_keyword(), database_glstat_keyword(), database_vtk_keyword(),
-      database_hdf5_keyword(), database_restart_keyword(),
+      database_history_node_keyword(),
+      database_nodout_keyword(),
+      database_glstat_keyword(),
+      database_vtk_keyword(),
+      database_hdf5_keyword(),
+      database_restart_keyword(),
   };
   return table;
 }

@@ -8,18 +8,30 @@ namespace {
 
 const char* space_name(IdSpace space) {
   switch (space) {
-    case IdSpace::Node: return "node";
-    case IdSpace::MassElement: return "mass element";
-    case IdSpace::Spring: return "spring element";
-    case IdSpace::Material: return "material";
-    case IdSpace::Part: return "part";
-    case IdSpace::Cavity: return "cavity";
-    case IdSpace::Shell: return "shell element";
-    case IdSpace::Curve: return "curve";
-    case IdSpace::Particle: return "particle node";
-    case IdSpace::InitialVelocity: return "initial velocity for node";
-    case IdSpace::InitialDisplacement: return "initial displacement for node";
-    case IdSpace::HistoryNode: return "history node";
+    case IdSpace::Node:
+      return "node";
+    case IdSpace::MassElement:
+      return "mass element";
+    case IdSpace::Spring:
+      return "spring element";
+    case IdSpace::Material:
+      return "material";
+    case IdSpace::Part:
+      return "part";
+    case IdSpace::Cavity:
+      return "cavity";
+    case IdSpace::Shell:
+      return "shell element";
+    case IdSpace::Curve:
+      return "curve";
+    case IdSpace::Particle:
+      return "particle node";
+    case IdSpace::InitialVelocity:
+      return "initial velocity for node";
+    case IdSpace::InitialDisplacement:
+      return "initial displacement for node";
+    case IdSpace::HistoryNode:
+      return "history node";
   }
   return "id";
 }

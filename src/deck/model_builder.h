@@ -11,8 +11,18 @@
 namespace pdamp {
 
 enum class IdSpace {
-  Node, MassElement, Spring, Material, Part, Cavity, Shell, Curve,
-  Particle, InitialVelocity, InitialDisplacement, HistoryNode
+  Node,
+  MassElement,
+  Spring,
+  Material,
+  Part,
+  Cavity,
+  Shell,
+  Curve,
+  Particle,
+  InitialVelocity,
+  InitialDisplacement,
+  HistoryNode
 };
 
 class ModelBuilder {

@@ -11,9 +11,9 @@ void ParameterTable::define(ParameterDefinition definition) {
   const auto found = entries_.find(definition.name);
   if (found != entries_.end()) {
     const SourceLocation& first = found->second.definition.where;
-    throw InputError(definition.where, definition.keyword, definition.name_field,
-                     "parameter " + definition.name + " is already defined at " + first.file + ":" +
-                         std::to_string(first.line));
+    throw InputError(
+        definition.where, definition.keyword, definition.name_field,
+        "parameter " + definition.name + " is already defined at " + first.file + ":" + std::to_string(first.line));
   }
   order_.push_back(definition.name);
   const std::string name = definition.name;

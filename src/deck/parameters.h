@@ -7,16 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "core/source_location.h"
 #include "core/expression.h"
+#include "core/source_location.h"
 #include "model/deck_notes.h"
 
 namespace pdamp {
 
 struct ParameterDefinition {
-  std::string name;        // upper case
-  char type = 'R';         // 'R' real or 'I' integer
-  std::string text;        // the value or expression as written
+  std::string name;  // upper case
+  char type = 'R';   // 'R' real or 'I' integer
+  std::string text;  // the value or expression as written
   bool is_expression = false;
   std::string keyword;     // PARAMETER or PARAMETER_EXPRESSION, for messages
   std::string field;       // the field that holds the value

@@ -30,12 +30,18 @@ struct UnitLabels {
       : length(u.given ? u.length : "length"), mass(u.given ? u.mass : "mass"), time(u.given ? u.time : "time") {}
   std::string of(Quantity q) const {
     switch (q) {
-      case Quantity::Time: return time;
-      case Quantity::Length: return length;
-      case Quantity::Velocity: return length + "/" + time;
-      case Quantity::Acceleration: return length + "/" + time + "^2";
-      case Quantity::Force: return mass + "*" + length + "/" + time + "^2";
-      case Quantity::Energy: return mass + "*" + length + "^2/" + time + "^2";
+      case Quantity::Time:
+        return time;
+      case Quantity::Length:
+        return length;
+      case Quantity::Velocity:
+        return length + "/" + time;
+      case Quantity::Acceleration:
+        return length + "/" + time + "^2";
+      case Quantity::Force:
+        return mass + "*" + length + "/" + time + "^2";
+      case Quantity::Energy:
+        return mass + "*" + length + "^2/" + time + "^2";
     }
     return "";
   }

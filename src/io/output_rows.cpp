@@ -82,8 +82,8 @@ const std::vector<ColumnName>& energy_column_names() {
 
 void energy_row(const RunView& run, std::vector<double>& row) {
   const EnergyLedger e = run.energy();
-  row = {run.time(),  e.ke_particles,  e.ke_structure, e.pe_springs,    e.pe_contact,    e.pe_body,    e.w_external,
-         e.e_dashpot, e.e_pp_normal,   e.e_pp_friction, e.e_pw_normal,  e.e_pw_friction, e.balance()};
+  row = {run.time(),  e.ke_particles, e.ke_structure,  e.pe_springs,  e.pe_contact,    e.pe_body,  e.w_external,
+         e.e_dashpot, e.e_pp_normal,  e.e_pp_friction, e.e_pw_normal, e.e_pw_friction, e.balance()};
 }
 
 }  // namespace pdamp

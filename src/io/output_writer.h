@@ -57,7 +57,7 @@ class OutputSchedule {
   struct Entry {
     std::unique_ptr<OutputWriter> writer;
     std::string name;
-    long long count = 0;        // outputs written so far
+    long long count = 0;  // outputs written so far
     double last_time = -1.0;
   };
   std::vector<Entry> entries_;

@@ -1,6 +1,5 @@
 #include "io/restart_writer.h"
 
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -38,7 +37,8 @@ class QuietErrors {
 class Out {
  public:
   explicit Out(const std::string& path)
-      : path_(path), file_(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose),
+      : path_(path),
+        file_(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose),
         lcpl_(H5Pcreate(H5P_LINK_CREATE), H5Pclose) {
     if (!file_.valid()) throw RunError("cannot create " + path);
     H5Pset_create_intermediate_group(lcpl_.get(), 1);
@@ -48,11 +48,14 @@ class Out {
   void put(const std::string& name, hid_t type, const void* data, size_t rows, size_t cols) {
     hsize_t dims[2] = {rows, cols};
     h5::Handle space(H5Screate_simple(cols > 0 ? 2 : 1, dims, nullptr), H5Sclose);
-    h5::Handle set(H5Dcreate2(file_.get(), name.c_str(), type, space.get(), lcpl_.get(), H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    h5::Handle set(H5Dcreate2(file_.get(), name.c_str(), type, space.get(), lcpl_.get(), H5P_DEFAULT, H5P_DEFAULT),
+                   H5Dclose);
     if (!set.valid()) fail(name);
     if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail(name);
   }
-  void doubles(const std::string& name, const std::vector<double>& v) { put(name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 0); }
+  void doubles(const std::string& name, const std::vector<double>& v) {
+    put(name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 0);
+  }
   void scalar(const std::string& name, double v) { put(name, H5T_NATIVE_DOUBLE, &v, 1, 0); }
   void integer(const std::string& name, long long v) { put(name, H5T_NATIVE_LLONG, &v, 1, 0); }
   void vecs(const std::string& name, const std::vector<Vec3>& v) {
@@ -125,10 +128,12 @@ class In {
     h5::Handle space(H5Dget_space(set.get()), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     hsize_t dims[2] = {0, 0};
-    if (rank != (cols ? 2 : 1) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 || (cols && dims[1] != cols))
+    if (rank != (cols ? 2 : 1) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
+        (cols && dims[1] != cols))
       fail(name + " has the wrong shape");
     std::vector<T> v(static_cast<size_t>(dims[0]) * (cols ? cols : 1));
-    if (!v.empty() && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) fail(name + " cannot be read");
+    if (!v.empty() && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      fail(name + " cannot be read");
     return v;
   }
   std::vector<double> doubles(const std::string& name) const { return get<double>(name, H5T_NATIVE_DOUBLE, 0); }
@@ -223,7 +228,10 @@ class RestartWriter : public OutputWriter {
  public:
   RestartWriter(const Model& model, std::string out_dir, const OutputSchedule& schedule, std::string fingerprint,
                 long long first_index)
-      : model_(model), out_dir_(std::move(out_dir)), schedule_(schedule), fingerprint_(std::move(fingerprint)),
+      : model_(model),
+        out_dir_(std::move(out_dir)),
+        schedule_(schedule),
+        fingerprint_(std::move(fingerprint)),
         next_(first_index) {}
   double interval() const override { return model_.outputs.restart_interval; }
   void write(const RunView& run) override {
@@ -337,9 +345,11 @@ RestartData read_restart(const std::string& path) {
   const long long slots = s.store.stride > 0 ? static_cast<long long>(s.store.data.size()) / s.store.stride : 0;
   auto bad_slot = [&](int slot) { return slot < -1 || slot >= slots; };
   for (const PairEntry& e : s.lists.pairs)
-    if (bad_slot(e.slot)) throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
+    if (bad_slot(e.slot))
+      throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
   for (const WallEntry& e : s.lists.walls)
-    if (bad_slot(e.slot)) throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
+    if (bad_slot(e.slot))
+      throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
   for (int f : s.store.free)
     if (f < 0 || f >= slots) throw InputError("--restart " + path + ": a free history slot that does not exist");
 
@@ -349,7 +359,8 @@ RestartData read_restart(const std::string& path) {
   size_t at = 0;
   for (size_t k = 0; k < counts.size(); ++k) {
     const size_t end = names.find('\n', at);
-    if (end == std::string::npos || k >= last.size()) throw InputError("--restart " + path + ": the output schedule is incomplete");
+    if (end == std::string::npos || k >= last.size())
+      throw InputError("--restart " + path + ": the output schedule is incomplete");
     data.schedule.push_back({names.substr(at, end - at), counts[k], last[k]});
     at = end + 1;
   }

@@ -99,8 +99,12 @@ class SurfaceBuilder {
   void add(const Cavity& cavity, const Vec3& offset) {
     id_ = cavity.id;
     switch (cavity.kind) {
-      case CavityKind::Box: add_box(cavity.box_min + offset, cavity.box_max + offset); break;
-      case CavityKind::Cylinder: add_cylinder(cavity, cavity.centre + offset); break;
+      case CavityKind::Box:
+        add_box(cavity.box_min + offset, cavity.box_max + offset);
+        break;
+      case CavityKind::Cylinder:
+        add_cylinder(cavity, cavity.centre + offset);
+        break;
       case CavityKind::Shell:
         for (const auto& tri : cavity.triangles)
           cell({point(tri[0] + offset), point(tri[1] + offset), point(tri[2] + offset)});
@@ -157,7 +161,7 @@ class SurfaceBuilder {
       for (int i = 0; i < n; ++i) cell({at(k, i), at(k, i + 1), at(k + 1, i + 1), at(k + 1, i)});
     const vtkIdType bottom = point(centre - half * a), top = point(centre + half * a);
     for (int i = 0; i < n; ++i) {
-      cell({bottom, at(0, i + 1), at(0, i)});      // normal -a
+      cell({bottom, at(0, i + 1), at(0, i)});     // normal -a
       cell({top, at(rows, i), at(rows, i + 1)});  // normal +a
     }
   }
@@ -172,8 +176,7 @@ class VtkWriter : public OutputWriter {
  public:
   /// `resume_count` >= 0: a restart; the stopped run's first `resume_count` frames stay (and
   /// frames.pvd keeps their entries), the later ones go.
-  VtkWriter(const Model& model, const std::string& out_dir, long long resume_count)
-      : model_(model), out_dir_(out_dir) {
+  VtkWriter(const Model& model, const std::string& out_dir, long long resume_count) : model_(model), out_dir_(out_dir) {
     std::error_code ec;
     fs::create_directories(out_dir_ / "frames", ec);
     if (ec) throw RunError("cannot create " + (out_dir_ / "frames").string() + ": " + ec.message());
@@ -266,10 +269,13 @@ class VtkWriter : public OutputWriter {
   /// line, the particles then the cavity of each frame).
   void read_index(long long count) {
     std::ifstream in(out_dir_ / "frames.pvd");
-    const std::regex dataset("\\s*<DataSet timestep=\"([^\"]*)\" group=\"\" part=\"([01])\" name=\"[a-z]*\" file=\"frames/([^\"]*)\"/>");
+    const std::regex dataset(
+        "\\s*<DataSet timestep=\"([^\"]*)\" group=\"\" part=\"([01])\" name=\"[a-z]*\" file=\"frames/([^\"]*)\"/>");
     std::string line;
     std::smatch m;
-    auto complete = [&] { return static_cast<long long>(frames_.size()) >= count && (count == 0 || !frames_.back().cavity.empty()); };
+    auto complete = [&] {
+      return static_cast<long long>(frames_.size()) >= count && (count == 0 || !frames_.back().cavity.empty());
+    };
     while (!complete() && std::getline(in, line)) {
       if (!std::regex_match(line, m, dataset)) continue;
       if (m[2] == "0")

@@ -40,17 +40,22 @@ bool inside_closed_surface(const Vec3& p, const std::vector<std::array<Vec3, 3>>
 
 const char* Cavity::kind_name() const {
   switch (kind) {
-    case CavityKind::Cylinder: return "cylinder";
-    case CavityKind::Box: return "box";
-    case CavityKind::Shell: return "shell";
+    case CavityKind::Cylinder:
+      return "cylinder";
+    case CavityKind::Box:
+      return "box";
+    case CavityKind::Shell:
+      return "shell";
   }
   return "?";
 }
 
 double Cavity::volume() const {
   switch (kind) {
-    case CavityKind::Cylinder: return M_PI / 4.0 * diameter * diameter * length;
-    case CavityKind::Box: return (box_max - box_min).prod();
+    case CavityKind::Cylinder:
+      return M_PI / 4.0 * diameter * diameter * length;
+    case CavityKind::Box:
+      return (box_max - box_min).prod();
     case CavityKind::Shell: {
       double six_v = 0.0;  // divergence theorem over the closed surface
       for (const auto& t : triangles) six_v += t[0].dot(t[1].cross(t[2]));
@@ -62,9 +67,12 @@ double Cavity::volume() const {
 
 double Cavity::smallest_inner_dimension() const {
   switch (kind) {
-    case CavityKind::Cylinder: return std::min(diameter, length);
-    case CavityKind::Box: return (box_max - box_min).minCoeff();
-    case CavityKind::Shell: return std::numeric_limits<double>::infinity();  // checked per sphere instead
+    case CavityKind::Cylinder:
+      return std::min(diameter, length);
+    case CavityKind::Box:
+      return (box_max - box_min).minCoeff();
+    case CavityKind::Shell:
+      return std::numeric_limits<double>::infinity();  // checked per sphere instead
   }
   return 0.0;
 }

@@ -8,8 +8,8 @@
 namespace pdamp {
 
 struct Controls {
-  double end_time = 0.0;  // ENDTIM
-  long long end_cycle = 0;  // ENDCYC, 0 = no limit
+  double end_time = 0.0;         // ENDTIM
+  long long end_cycle = 0;       // ENDCYC, 0 = no limit
   double fixed_time_step = 0.0;  // DTINIT, 0 = automatic
   double time_step_scale = 1.0;  // TSSFAC
   double impact_speed = 0.0;     // VMAX for the contact time, 0 = estimate
@@ -39,11 +39,11 @@ struct ContactSettings {
   bool given = false;
   SourceLocation where;
   // Card 2: friction against temperature (curve ids, 0 = none), evaluated at *CONTROL_TEMPERATURE.
-  bool wall_friction_given = false;  // FRICW written (else it follows FRIC, at temperature too)
-  int friction_curve = 0;            // LCFRIC
-  int wall_friction_curve = 0;       // LCFRICW
+  bool wall_friction_given = false;                      // FRICW written (else it follows FRIC, at temperature too)
+  int friction_curve = 0;                                // LCFRIC
+  int wall_friction_curve = 0;                           // LCFRICW
   double card_friction = 0.0, card_wall_friction = 0.0;  // FRIC, FRICW as written, when a curve replaced them
-  SourceLocation curves_where;       // card 2
+  SourceLocation curves_where;                           // card 2
 };
 
 struct HistoryNode {

@@ -3,21 +3,21 @@
 #include <utility>
 #include <vector>
 
+#include "core/expression.h"
 #include "core/source_location.h"
 #include "core/vec3.h"
-#include "core/expression.h"
 
 namespace pdamp {
 
 /// *DEFINE_CURVE (points) or *DEFINE_CURVE_FUNCTION (an expression of TIME).
-/// value(t) = SFO * (f(t / SFA - OFFA) + OFFO), as LS-DYNA scales after offsetting; a point curve is linear between points and holds
-/// its end values outside them.
+/// value(t) = SFO * (f(t / SFA - OFFA) + OFFO), as LS-DYNA scales after offsetting; a point curve is linear between
+/// points and holds its end values outside them.
 struct Curve {
   int id = 0;
-  double abscissa_scale = 1.0;  // SFA
-  double ordinate_scale = 1.0;  // SFO
-  double abscissa_offset = 0.0; // OFFA
-  double ordinate_offset = 0.0; // OFFO
+  double abscissa_scale = 1.0;                    // SFA
+  double ordinate_scale = 1.0;                    // SFO
+  double abscissa_offset = 0.0;                   // OFFA
+  double ordinate_offset = 0.0;                   // OFFO
   std::vector<std::pair<double, double>> points;  // empty for a function curve
   bool is_function = false;
   Expression function;  // variable slot 0 is TIME
@@ -34,7 +34,7 @@ struct SineLoad {
   double frequency = 0.0;  // Hz (1/time)
   double phase_deg = 0.0;
   double t_start = 0.0;
-  double t_end = 0.0;      // 0: to the end
+  double t_end = 0.0;  // 0: to the end
   SourceLocation where;
 };
 

@@ -1,8 +1,8 @@
 #include "model/model.h"
 
-#include "core/sphere.h"
-
 #include <cmath>
+
+#include "core/sphere.h"
 
 namespace pdamp {
 namespace {

@@ -56,8 +56,8 @@ void write_structure(const Model& m, const UnitText& u, std::ostream& out) {
             << ": K = " << u.plain(s.stiffness) << ", C = " << u.plain(s.damping);
         if (s.node2 == 0 && m.node_mass(id) > 0 && s.stiffness > 0) {
           const double omega = std::sqrt(s.stiffness / m.node_mass(id));
-          out << " (alone: f = " << u.plain(omega / (2 * M_PI)) << " Hz, zeta = "
-              << u.plain(s.damping / (2 * std::sqrt(s.stiffness * m.node_mass(id)))) << ")";
+          out << " (alone: f = " << u.plain(omega / (2 * M_PI))
+              << " Hz, zeta = " << u.plain(s.damping / (2 * std::sqrt(s.stiffness * m.node_mass(id)))) << ")";
         }
         out << "\n";
       }
@@ -71,7 +71,10 @@ void write_structure(const Model& m, const UnitText& u, std::ostream& out) {
       }
     for (const PrescribedMotion& p : m.prescribed_motions)
       if (p.node == id)
-        out << "    prescribed " << (p.kind == MotionKind::Velocity ? "velocity" : p.kind == MotionKind::Acceleration ? "acceleration" : "displacement")
+        out << "    prescribed "
+            << (p.kind == MotionKind::Velocity       ? "velocity"
+                : p.kind == MotionKind::Acceleration ? "acceleration"
+                                                     : "displacement")
             << " along " << dof_name(p.dof) << ": " << u.plain(p.scale) << " x curve " << p.curve << "\n";
     for (const Cavity& c : m.cavities)
       if (c.master_node == id) out << "    carries cavity " << c.id << "\n";
@@ -159,7 +162,9 @@ void write_particles(const Model& m, const UnitText& u, std::ostream& out) {
     for (const ParticleGeneration& g : m.generations)
       if (g.part == p.id)
         out << "    " << g.count << " generated in cavity " << g.cavity << " (seed " << g.seed
-            << (g.count > 0 ? ", nodes " + std::to_string(g.first_node) + ".." + std::to_string(g.first_node + g.count - 1) : "")
+            << (g.count > 0
+                    ? ", nodes " + std::to_string(g.first_node) + ".." + std::to_string(g.first_node + g.count - 1)
+                    : "")
             << ")\n";
   }
 }
@@ -180,14 +185,17 @@ void write_loads(const Model& m, const UnitText& u, std::ostream& out) {
   out << "Loads:\n";
   if (m.gravity) out << "  gravity " << vec_text(m.gravity->acceleration) << "\n";
   if (m.centrifugal)
-    out << "  centrifugal field: omega " << u.plain(m.centrifugal->omega) << " rad/time about " << vec_text(m.centrifugal->axis)
-        << " through " << vec_text(m.centrifugal->point) << (m.centrifugal->coriolis ? ", with Coriolis" : "") << "\n";
+    out << "  centrifugal field: omega " << u.plain(m.centrifugal->omega) << " rad/time about "
+        << vec_text(m.centrifugal->axis) << " through " << vec_text(m.centrifugal->point)
+        << (m.centrifugal->coriolis ? ", with Coriolis" : "") << "\n";
   for (const SineLoad& l : m.sine_loads)
-    out << "  sine on node " << l.node << " along " << dof_name(l.dof) << ": amplitude " << u.plain(l.amplitude)
-        << ", " << u.plain(l.frequency) << " Hz, phase " << u.plain(l.phase_deg) << " deg, from " << u.time(l.t_start)
+    out << "  sine on node " << l.node << " along " << dof_name(l.dof) << ": amplitude " << u.plain(l.amplitude) << ", "
+        << u.plain(l.frequency) << " Hz, phase " << u.plain(l.phase_deg) << " deg, from " << u.time(l.t_start)
         << (l.t_end > 0 ? " to " + u.time(l.t_end) : std::string(" to the end")) << "\n";
   for (const SweepLoad& l : m.sweep_loads) {
-    const char* mode = l.mode == SweepMode::Stepped ? "stepped" : l.mode == SweepMode::Linear ? "linear" : "logarithmic";
+    const char* mode = l.mode == SweepMode::Stepped  ? "stepped"
+                       : l.mode == SweepMode::Linear ? "linear"
+                                                     : "logarithmic";
     out << "  " << mode << " sweep on node " << l.node << " along " << dof_name(l.dof) << ": amplitude "
         << u.plain(l.amplitude) << ", " << u.plain(l.f1) << " to " << u.plain(l.f2) << " Hz ("
         << (l.f2 < l.f1 ? "down" : "up");
@@ -209,8 +217,8 @@ void write_loads(const Model& m, const UnitText& u, std::ostream& out) {
 
 void write_controls_and_outputs(const Model& m, const UnitText& u, std::ostream& out) {
   const Controls& c = m.controls;
-  out << "Time: end " << u.time(c.end_time) << (c.end_cycle > 0 ? ", or after " + std::to_string(c.end_cycle) + " steps" : "")
-      << "\n  time step: ";
+  out << "Time: end " << u.time(c.end_time)
+      << (c.end_cycle > 0 ? ", or after " + std::to_string(c.end_cycle) + " steps" : "") << "\n  time step: ";
   if (c.fixed_time_step > 0)
     out << "fixed at " << u.time(c.fixed_time_step) << " (DTINIT)\n";
   else

@@ -44,7 +44,8 @@ void require_structural(const Model& m, int id, const SourceLocation& where, con
 
 void require_curve(const Model& m, int id, const SourceLocation& where, const std::string& keyword,
                    const std::string& field) {
-  if (!m.curve(id)) fail(where, keyword, field, id_text("curve", id) + " is not defined by *DEFINE_CURVE or *DEFINE_CURVE_FUNCTION");
+  if (!m.curve(id))
+    fail(where, keyword, field, id_text("curve", id) + " is not defined by *DEFINE_CURVE or *DEFINE_CURVE_FUNCTION");
 }
 
 void validate_structure(const Model& m) {
@@ -66,8 +67,8 @@ void validate_structure(const Model& m) {
     for (const PrescribedMotion& q : m.prescribed_motions)
       if (&q != &p && q.node == p.node && q.dof == p.dof && &q < &p)
         fail(p.where, "BOUNDARY_PRESCRIBED_MOTION_NODE", "DOF",
-             "node " + std::to_string(p.node) + " already has a prescribed motion along DOF " +
-                 std::to_string(p.dof) + " (line " + std::to_string(q.where.line) + ")");
+             "node " + std::to_string(p.node) + " already has a prescribed motion along DOF " + std::to_string(p.dof) +
+                 " (line " + std::to_string(q.where.line) + ")");
   }
 }
 
@@ -109,8 +110,8 @@ void build_shell_facets(const Model& m, Cavity& c) {
     if (uses != 2)
       fail(c.where, "CONSTRAINED_RIGID_SURFACE", "PID",
            "the shells of part " + std::to_string(c.wall_part) + " do not form a closed surface: edge " +
-               std::to_string(edge.first) + "-" + std::to_string(edge.second) + " belongs to " +
-               std::to_string(uses) + " facet(s) instead of 2");
+               std::to_string(edge.first) + "-" + std::to_string(edge.second) + " belongs to " + std::to_string(uses) +
+               " facet(s) instead of 2");
   }
   for (const auto& [edge, uses] : directed)
     if (uses != 1)
@@ -135,7 +136,8 @@ void validate_cavities(Model& m) {
     if (c.kind == CavityKind::Shell) {
       build_shell_facets(m, c);
       c.centre = Vec3::Zero();
-      for (const auto& t : c.triangles) c.centre += (t[0] + t[1] + t[2]) / (3.0 * static_cast<double>(c.triangles.size()));
+      for (const auto& t : c.triangles)
+        c.centre += (t[0] + t[1] + t[2]) / (3.0 * static_cast<double>(c.triangles.size()));
     }
   }
 }
@@ -146,8 +148,9 @@ void place_explicit_particles(Model& m) {
     const Node* node = m.node(p.node);
     if (!node) fail(p.where, "PARTICLE_SPHERE", "NID", id_text("node", p.node) + " is not defined by *NODE");
     if (m.node_mass(p.node) > 0)
-      fail(p.where, "PARTICLE_SPHERE", "NID",
-           "node " + std::to_string(p.node) + " also carries an *ELEMENT_MASS; a particle's mass comes from its sphere");
+      fail(
+          p.where, "PARTICLE_SPHERE", "NID",
+          "node " + std::to_string(p.node) + " also carries an *ELEMENT_MASS; a particle's mass comes from its sphere");
     p.position = node->position;
     for (const Cavity& c : m.cavities)
       if (c.holds_sphere(p.position, p.radius, kContactTolerance * p.radius)) {
@@ -164,8 +167,8 @@ void place_explicit_particles(Model& m) {
     const ParticleSphere& a = m.particles[overlap->first];
     const ParticleSphere& b = m.particles[overlap->second];
     fail(b.where, "PARTICLE_SPHERE", "NID",
-         "the spheres of nodes " + std::to_string(a.node) + " and " + std::to_string(b.node) +
-             " overlap (line " + std::to_string(a.where.line) + ")");
+         "the spheres of nodes " + std::to_string(a.node) + " and " + std::to_string(b.node) + " overlap (line " +
+             std::to_string(a.where.line) + ")");
   }
 }
 
@@ -175,7 +178,8 @@ void validate_generations(Model& m) {
   std::vector<std::pair<int, int>> ranges;  // node id ranges taken by generated spheres
   for (ParticleGeneration& g : m.generations) {
     require_particle_part(m, g.part, g.where, "PARTICLE_GENERATE");
-    if (!m.cavity(g.cavity)) fail(g.where, "PARTICLE_GENERATE", "CAVID", id_text("cavity", g.cavity) + " is not defined");
+    if (!m.cavity(g.cavity))
+      fail(g.where, "PARTICLE_GENERATE", "CAVID", id_text("cavity", g.cavity) + " is not defined");
     if (g.radius_max < g.radius) fail(g.where, "PARTICLE_GENERATE", "RADMAX", "must be >= RADIUS");
     if (g.first_node == 0) g.first_node = largest + 1;
     const int last = g.first_node + g.count - 1;
@@ -222,7 +226,10 @@ void validate_cavity_fill(Model& m) {
       if (g.cavity == c.id) expected += g.count * mean_sphere_volume(g.radius, g.radius_max);
     const double fill = expected / c.volume();
     if (fill > kDensestPacking)
-      fail(c.where, c.kind == CavityKind::Cylinder ? "CAVITY_CYLINDER" : c.kind == CavityKind::Box ? "CAVITY_BOX" : "CONSTRAINED_RIGID_SURFACE",
+      fail(c.where,
+           c.kind == CavityKind::Cylinder ? "CAVITY_CYLINDER"
+           : c.kind == CavityKind::Box    ? "CAVITY_BOX"
+                                          : "CONSTRAINED_RIGID_SURFACE",
            "CAVID",
            "cavity " + std::to_string(c.id) + " is too small for its particles: they fill " +
                format_real(std::round(fill * 1000) / 10) + " % of it, more than the densest packing (74 %)");
@@ -258,7 +265,8 @@ void validate_loads(const Model& m) {
     require_loaded_node(l.node, l.where, "LOAD_NODE_POINT");
     require_curve(m, l.curve, l.where, "LOAD_NODE_POINT", "LCID");
   }
-  for (const InitialVelocity& v : m.initial_velocities) require_node(m, v.node, v.where, "INITIAL_VELOCITY_NODE", "NID");
+  for (const InitialVelocity& v : m.initial_velocities)
+    require_node(m, v.node, v.where, "INITIAL_VELOCITY_NODE", "NID");
   for (const InitialDisplacement& d : m.initial_displacements)
     require_structural(m, d.node, d.where, "INITIAL_DISPLACEMENT_NODE", "NID");
 }

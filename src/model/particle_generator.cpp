@@ -1,7 +1,5 @@
 #include "model/particle_generator.h"
 
-#include "core/sphere.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/random.h"
+#include "core/sphere.h"
 #include "core/text.h"
 
 namespace pdamp {
@@ -28,7 +27,8 @@ struct Bounds3 {
 // The axis-aligned box that contains the cavity's inside: every accepted centre lies in it.
 Bounds3 cavity_bounds(const Cavity& c) {
   switch (c.kind) {
-    case CavityKind::Box: return {c.box_min, c.box_max};
+    case CavityKind::Box:
+      return {c.box_min, c.box_max};
     case CavityKind::Cylinder: {
       // Per axis: the half length along the axis plus the disk's half extent across it.
       const Vec3 a = c.axis.normalized();
@@ -103,7 +103,9 @@ class SphereGrid {
     }
     return c;
   }
-  size_t flat(const std::array<long long, 3>& c) const { return static_cast<size_t>((c[0] * n_[1] + c[1]) * n_[2] + c[2]); }
+  size_t flat(const std::array<long long, 3>& c) const {
+    return static_cast<size_t>((c[0] * n_[1] + c[1]) * n_[2] + c[2]);
+  }
 
   Vec3 origin_;
   double cell_;
@@ -179,7 +181,6 @@ class CentreSampler {
   Vec3 axis_ = Vec3::UnitZ(), u_ = Vec3::UnitX(), v_ = Vec3::UnitY();
 };
 
-
 std::string percent(double fraction) { return format_real(std::round(fraction * 1000) / 10) + " %"; }
 
 }  // namespace
@@ -210,7 +211,8 @@ std::vector<ParticleSphere> generate_particles(const ParticleGeneration& g, cons
   // jams later. The sort is stable, so equal radii keep node order and the order is fully defined.
   std::vector<size_t> order(count);
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return spheres[a].radius > spheres[b].radius; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return spheres[a].radius > spheres[b].radius; });
 
   const CentreSampler sampler(cavity);
   const Bounds3 bounds = sampler.bounds();
@@ -223,7 +225,8 @@ std::vector<ParticleSphere> generate_particles(const ParticleGeneration& g, cons
     const ParticleSphere& o = obstacles[n];
     if (o.cavity == cavity.id) obstacle_volume += sphere_volume(o.radius);
     const double reach = o.radius + g.radius_max;
-    if (((o.position.array() + reach) >= bounds.lo.array()).all() && ((o.position.array() - reach) <= bounds.hi.array()).all()) {
+    if (((o.position.array() + reach) >= bounds.lo.array()).all() &&
+        ((o.position.array() - reach) <= bounds.hi.array()).all()) {
       near.push_back(n);
       largest = std::max(largest, o.radius);
     }
@@ -258,8 +261,9 @@ std::vector<ParticleSphere> generate_particles(const ParticleGeneration& g, cons
         message += " A sphere of this radius may not fit in the cavity at all.";
       else if (fill < kLowFill && obstacle_volume > 0.0)
         // The same seed replays the same draws, each onto a sphere of the earlier generation.
-        message += " So low a fill suggests an earlier *PARTICLE_GENERATE in this cavity with the same SEED: give "
-                   "each its own SEED.";
+        message +=
+            " So low a fill suggests an earlier *PARTICLE_GENERATE in this cavity with the same SEED: give "
+            "each its own SEED.";
       message += " Ask for fewer or smaller spheres, or a larger cavity: random placement jams near 30 % fill.";
       throw InputError(g.where, kKeyword, "N", message);
     }

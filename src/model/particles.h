@@ -10,9 +10,9 @@ namespace pdamp {
 struct ParticleSphere {
   int node = 0;
   int part = 0;
-  double radius = 0.0;  // length
+  double radius = 0.0;           // length
   Vec3 position = Vec3::Zero();  // of its node
-  int cavity = 0;       // the cavity that holds it (found when the model is built)
+  int cavity = 0;                // the cavity that holds it (found when the model is built)
   SourceLocation where;
 };
 
@@ -24,7 +24,7 @@ struct ParticleGeneration {
   double radius = 0.0;      // length
   double radius_max = 0.0;  // length; equal to radius for one size
   std::uint64_t seed = 0;
-  int first_node = 0;       // node ids first_node .. first_node + count - 1
+  int first_node = 0;  // node ids first_node .. first_node + count - 1
   SourceLocation where;
 };
 

@@ -26,8 +26,8 @@ struct MassElement {
 struct SpringElement {
   int id = 0;
   int node1 = 0;
-  int node2 = 0;       // 0: ground
-  int dof = 1;         // 1 x, 2 y, 3 z
+  int node2 = 0;           // 0: ground
+  int dof = 1;             // 1 x, 2 y, 3 z
   double stiffness = 0.0;  // force/length
   double damping = 0.0;    // force*time/length
   SourceLocation where;

@@ -31,9 +31,9 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step)
     particles_.inv_mass[k] = 1.0 / particles_.mass[k];
     particles_.inv_inertia[k] = 1.0 / sphere_inertia(particles_.mass[k], s.radius);
     particles_.material[k] = materials_.index_of(mat.id);
-    particles_.cavity[k] = static_cast<int>(std::find_if(model.cavities.begin(), model.cavities.end(),
-                                                         [&](const Cavity& c) { return c.id == s.cavity; }) -
-                                            model.cavities.begin());
+    particles_.cavity[k] = static_cast<int>(
+        std::find_if(model.cavities.begin(), model.cavities.end(), [&](const Cavity& c) { return c.id == s.cavity; }) -
+        model.cavities.begin());
     index_of_node_[s.node] = static_cast<int>(k);
     d_sum += 2.0 * s.radius;
   }
@@ -156,7 +156,8 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
   timer_.mark(Phase::Contacts);
 
   for (Vec3& r : reaction_) r.setZero();
-  for (size_t c = 0; c < cavity_master_.size(); ++c) reaction_[static_cast<size_t>(cavity_master_[c])] += cavity_force_[c];
+  for (size_t c = 0; c < cavity_master_.size(); ++c)
+    reaction_[static_cast<size_t>(cavity_master_[c])] += cavity_force_[c];
   structure_.compute_forces(time_, dt_, dt_for_work, reaction_, [&](int node, int dof, double f) {
     const int k = particle_index(node);
     if (k >= 0) applied[static_cast<size_t>(k)][dof] += f;
@@ -232,8 +233,8 @@ void ExplicitSolver::check_failures() const {
   if (watch_.worst_overlap > kOverlapLimit) {
     const int partner = watch_.worst_j >= 0 ? node(watch_.worst_j) : -1;
     const int cavity = watch_.worst_j >= 0 ? -1 : cavity_id(wall_cavity(watch_.worst_wall));
-    throw RunError(at_step(time_, steps_,
-                           overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit)));
+    throw RunError(at_step(
+        time_, steps_, overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit)));
   }
 }
 

@@ -38,7 +38,8 @@ class NodeLoads {
       const double phase = sweep_phase(*a.load, t, frequency, active);
       if (active) apply(a, a.load->amplitude * std::sin(phase), structure, particle_force);
     }
-    for (const auto& a : curves_) apply(a, a.load->scale * model_->curve(a.load->curve)->value(t), structure, particle_force);
+    for (const auto& a : curves_)
+      apply(a, a.load->scale * model_->curve(a.load->curve)->value(t), structure, particle_force);
   }
   bool empty() const { return sines_.empty() && sweeps_.empty() && curves_.empty(); }
 

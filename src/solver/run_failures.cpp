@@ -25,7 +25,8 @@ std::string overlap_message(int node_id, int partner_node, int cavity_id, double
   who += partner_node >= 0 ? " and particle " + std::to_string(partner_node)
                            : " and the wall of cavity " + std::to_string(cavity_id);
   return who + " overlap by " + format_real(std::round(fraction * 1000) / 10) + " % of a radius (limit " +
-         format_real(limit * 100) + " %); likely cause: the time step is too large for the impact speed (set VMAX or DTINIT)";
+         format_real(limit * 100) +
+         " %); likely cause: the time step is too large for the impact speed (set VMAX or DTINIT)";
 }
 
 }  // namespace pdamp

@@ -26,7 +26,8 @@ constexpr std::pair<std::vector<Vec3> StructureState::*, Vec3 StructuralNode::*>
 template <class State>
 void check_sizes(const State& s, size_t n, const char* what) {
   const std::string field = field_of_other_size(s, n);
-  if (!field.empty()) throw RunError(std::string("restart: ") + what + " (" + field + ") do not match this model's " + std::to_string(n));
+  if (!field.empty())
+    throw RunError(std::string("restart: ") + what + " (" + field + ") do not match this model's " + std::to_string(n));
 }
 
 }  // namespace
@@ -72,7 +73,8 @@ SolverState ExplicitSolver::save_state() const {
 
 void ExplicitSolver::restore_state(const SolverState& s) {
   if (std::memcmp(&s.dt, &dt_, sizeof dt_) != 0)
-    throw RunError("restart: the saved time step " + std::to_string(s.dt) + " is not this model's " + std::to_string(dt_));
+    throw RunError("restart: the saved time step " + std::to_string(s.dt) + " is not this model's " +
+                   std::to_string(dt_));
   const size_t n = particles_.size();
   check_sizes(s.particles, n, "the particles");
   check_sizes(s.cavities, cavity_offset_.size(), "the cavities");

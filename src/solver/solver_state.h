@@ -53,12 +53,12 @@ struct CavityState {
 struct SolverState {
   double time = 0.0;
   long long steps = 0;
-  double dt = 0.0;                    ///< checked on restore, not set
-  ContactWork work;                   ///< work done on the contacts so far
+  double dt = 0.0;   ///< checked on restore, not set
+  ContactWork work;  ///< work done on the contacts so far
   double particle_external = 0.0;
   double initial_stored = 0.0;
-  std::vector<Vec3> reaction;         ///< the cavities' forces summed on each structural node
-  ParticleState particles;            ///< every field, in the current (reordered) particle order
+  std::vector<Vec3> reaction;  ///< the cavities' forces summed on each structural node
+  ParticleState particles;     ///< every field, in the current (reordered) particle order
   StructureState structure;
   CavityState cavities;
   NeighbourListsState lists;

@@ -48,7 +48,8 @@ Structure::Structure(const Model& model, const BodyLoads& body)
   for (StructuralNode& s : nodes)
     for (int d = 0; d < 3; ++d)
       if (s.mode[d] == DofMode::Fixed) s.u[d] = s.v[d] = s.v_half[d] = 0.0;
-  for (const SpringElement& s : model.springs) springs_.push_back({&s, index_of(s.node1), s.node2 ? index_of(s.node2) : -1});
+  for (const SpringElement& s : model.springs)
+    springs_.push_back({&s, index_of(s.node1), s.node2 ? index_of(s.node2) : -1});
   last_external_.assign(nodes.size(), Vec3::Zero());
   last_constraint_.assign(nodes.size(), Vec3::Zero());
   last_dashpot_.assign(nodes.size(), Vec3::Zero());
@@ -63,9 +64,12 @@ int Structure::index_of(int id) const {
 double Structure::prescribed_u(const PrescribedMotion& m, double t, double u_now, double v_half, double dt) const {
   const double value = m.scale * model_->curve(m.curve)->value(t);
   switch (m.kind) {
-    case MotionKind::Displacement: return value;
-    case MotionKind::Velocity: return u_now + dt * m.scale * model_->curve(m.curve)->value(t - 0.5 * dt);
-    case MotionKind::Acceleration: return u_now + dt * (v_half + dt * m.scale * model_->curve(m.curve)->value(t - dt));
+    case MotionKind::Displacement:
+      return value;
+    case MotionKind::Velocity:
+      return u_now + dt * m.scale * model_->curve(m.curve)->value(t - 0.5 * dt);
+    case MotionKind::Acceleration:
+      return u_now + dt * (v_half + dt * m.scale * model_->curve(m.curve)->value(t - dt));
   }
   return u_now;
 }
@@ -105,7 +109,8 @@ void Structure::finish_forces(double t, double dt, double work_dt, const std::ve
     const int d = r.spring->dof - 1;
     const StructuralNode& a = nodes[static_cast<size_t>(r.a)];
     const double stretch = a.u[d] - (r.b >= 0 ? nodes[static_cast<size_t>(r.b)].u[d] : 0.0);
-    const double rate = predicted[static_cast<size_t>(r.a)][d] - (r.b >= 0 ? predicted[static_cast<size_t>(r.b)][d] : 0.0);
+    const double rate =
+        predicted[static_cast<size_t>(r.a)][d] - (r.b >= 0 ? predicted[static_cast<size_t>(r.b)][d] : 0.0);
     const double f_spring = -r.spring->stiffness * stretch;
     const double f_dash = -r.spring->damping * rate;
     force[static_cast<size_t>(r.a)][d] += f_spring + f_dash;
@@ -120,7 +125,8 @@ void Structure::finish_forces(double t, double dt, double work_dt, const std::ve
     s.reaction = reaction[k];
     Vec3 body = Vec3::Zero();
     if (s.mass > 0.0) body = s.mass * (body_->acceleration(s.x0 + s.u) + body_->coriolis(predicted[k]));
-    const Vec3 applied = load_buffer_[k] + (s.mass > 0.0 ? Vec3(s.mass * body_->coriolis(predicted[k])) : Vec3(Vec3::Zero()));
+    const Vec3 applied =
+        load_buffer_[k] + (s.mass > 0.0 ? Vec3(s.mass * body_->coriolis(predicted[k])) : Vec3(Vec3::Zero()));
     s.force = force[k] + body + load_buffer_[k] + reaction[k];
     // Prescribed and fixed DOFs take whatever force keeps them on their path: m a - F.
     Vec3 constraint = Vec3::Zero();
@@ -171,7 +177,8 @@ double Structure::spring_energy() const {
   double e = 0.0;
   for (const SpringRef& r : springs_) {
     const int d = r.spring->dof - 1;
-    const double stretch = nodes[static_cast<size_t>(r.a)].u[d] - (r.b >= 0 ? nodes[static_cast<size_t>(r.b)].u[d] : 0.0);
+    const double stretch =
+        nodes[static_cast<size_t>(r.a)].u[d] - (r.b >= 0 ? nodes[static_cast<size_t>(r.b)].u[d] : 0.0);
     e += 0.5 * r.spring->stiffness * stretch * stretch;
   }
   return e;

@@ -18,14 +18,14 @@ enum class DofMode { Free, Fixed, Prescribed };
 
 struct StructuralNode {
   int id = 0;
-  Vec3 x0 = Vec3::Zero();   ///< position at the start (before any initial displacement), length
+  Vec3 x0 = Vec3::Zero();  ///< position at the start (before any initial displacement), length
   double mass = 0.0;
-  Vec3 u = Vec3::Zero();    ///< displacement from x0, length
-  Vec3 v = Vec3::Zero();    ///< velocity at the half step while stepping, at the full step after
-  Vec3 v_half = Vec3::Zero();  ///< velocity over the last drift (what the walls move with)
-  Vec3 accel = Vec3::Zero();   ///< acceleration at the last full step
-  Vec3 force = Vec3::Zero();   ///< total force at the last full step (constraint forces excluded)
-  Vec3 reaction = Vec3::Zero();  ///< the particles' force on this node's cavities
+  Vec3 u = Vec3::Zero();           ///< displacement from x0, length
+  Vec3 v = Vec3::Zero();           ///< velocity at the half step while stepping, at the full step after
+  Vec3 v_half = Vec3::Zero();      ///< velocity over the last drift (what the walls move with)
+  Vec3 accel = Vec3::Zero();       ///< acceleration at the last full step
+  Vec3 force = Vec3::Zero();       ///< total force at the last full step (constraint forces excluded)
+  Vec3 reaction = Vec3::Zero();    ///< the particles' force on this node's cavities
   Vec3 constraint = Vec3::Zero();  ///< force the fixed/prescribed DOFs take (a reaction)
   std::array<DofMode, 3> mode{DofMode::Free, DofMode::Free, DofMode::Free};
   std::array<const PrescribedMotion*, 3> motion{nullptr, nullptr, nullptr};
@@ -81,7 +81,7 @@ class Structure {
   std::vector<int> ids_;
   std::vector<Vec3> load_buffer_;
   std::vector<Vec3> predicted_, spring_force_, dashpot_force_;  // per-step scratch, kept to avoid allocations
-  std::vector<Vec3> last_external_;   ///< node loads at the last step (trapezoidal work)
+  std::vector<Vec3> last_external_;                             ///< node loads at the last step (trapezoidal work)
   std::vector<Vec3> last_constraint_;
   std::vector<Vec3> last_dashpot_;
   std::vector<double> body_potential0_;

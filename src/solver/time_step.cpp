@@ -4,11 +4,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.h"
-#include "core/text.h"
 #include "contact/contact_laws.h"
 #include "contact/material_table.h"
+#include "core/error.h"
 #include "core/sphere.h"
+#include "core/text.h"
 
 namespace pdamp {
 
@@ -84,10 +84,10 @@ double estimate_impact_speed(const Model& m) {
 
 /// The time scales a step must resolve (infinity where there is none).
 struct TimeScales {
-  double rayleigh = INFINITY;   ///< Rayleigh wave across the smallest sphere of each material
-  double contact = INFINITY;    ///< the normal law's shortest impact at the impact speed
-  double structure = INFINITY;  ///< period of the stiffest spring-mass pair
-  double tangential = INFINITY; ///< the tangential law's own limit (viscous friction, TMODEL 2)
+  double rayleigh = INFINITY;    ///< Rayleigh wave across the smallest sphere of each material
+  double contact = INFINITY;     ///< the normal law's shortest impact at the impact speed
+  double structure = INFINITY;   ///< period of the stiffest spring-mass pair
+  double tangential = INFINITY;  ///< the tangential law's own limit (viscous friction, TMODEL 2)
 };
 
 TimeScales time_scales(const Model& m, double impact_speed) {
@@ -112,7 +112,8 @@ TimeScales time_scales(const Model& m, double impact_speed) {
   for (const SpringElement& s : m.springs) {
     double mass = m.node_mass(s.node1);
     if (s.node2) mass = std::min(mass, m.node_mass(s.node2));
-    if (s.stiffness > 0.0 && mass > 0.0) t.structure = std::min(t.structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
+    if (s.stiffness > 0.0 && mass > 0.0)
+      t.structure = std::min(t.structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
   }
   t.tangential = laws.step_limit(m);
   return t;

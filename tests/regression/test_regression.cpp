@@ -7,9 +7,8 @@
 // The cases are registered when the test binary starts, from cases.txt, so that the list lives in
 // one place (scripts/regenerate_goldens.sh reads the same file); a new line there shows in ctest
 // once unit_tests is rebuilt (catch_discover_tests lists the tests after each link).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -202,7 +201,8 @@ std::vector<std::string> compare_csv(const std::string& case_name, const std::st
       double gv = 0, av = 0;
       const bool g_num = to_number(g[j], gv), a_num = to_number(a[j], av);
       if (!g_num || !a_num) {
-        if (a[j] != g[j]) report("column " + column + ", " + row_text + ": golden '" + g[j] + "', actual '" + a[j] + "'");
+        if (a[j] != g[j])
+          report("column " + column + ", " + row_text + ": golden '" + g[j] + "', actual '" + a[j] + "'");
         continue;
       }
       if (gv == av || (std::isnan(gv) && std::isnan(av))) continue;
@@ -235,8 +235,8 @@ void run_case(const RegressionCase& c) {
     INFO("golden " << golden.string());
     REQUIRE(fs::exists(golden));
     REQUIRE(fs::exists(actual));
-    const auto lines = compare_csv(c.name, file, parse_csv(pdamp::test::read_file(golden)),
-                                   parse_csv(pdamp::test::read_file(actual)));
+    const auto lines =
+        compare_csv(c.name, file, parse_csv(pdamp::test::read_file(golden)), parse_csv(pdamp::test::read_file(actual)));
     std::string text;
     for (const auto& l : lines) text += l + "\n";
     if (!lines.empty()) FAIL_CHECK(text);

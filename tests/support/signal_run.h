@@ -19,8 +19,8 @@ inline int run_and_signal(const std::string& args, const std::string& signal, co
   const std::string command = quoted(PDAMP_BINARY) + " " + args + " > " + quoted((scratch / "stdout.txt").string()) +
                               " 2> " + quoted((scratch / "stderr.txt").string()) +
                               " & p=$!; for i in $(seq 6000); do [ -e " + quoted(wait_for.string()) +
-                              " ] && break; sleep 0.01; done; " + pause + "kill -" + signal + " $p; wait $p; echo $? > " +
-                              quoted((scratch / "status.txt").string());
+                              " ] && break; sleep 0.01; done; " + pause + "kill -" + signal +
+                              " $p; wait $p; echo $? > " + quoted((scratch / "status.txt").string());
   if (std::system(command.c_str()) != 0) return -1;
   return std::stoi(read_file(scratch / "status.txt"));
 }

@@ -1,12 +1,12 @@
 #pragma once
 // A scratch folder for a test: the decks and tables it writes, the outputs of its runs; removed
 // when the test ends.
+#include <unistd.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace pdamp::test {
 

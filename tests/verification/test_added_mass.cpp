@@ -14,7 +14,6 @@
 // m / M = 3.3 % moves the frequency by 1.6 % and the receptance at 0.8 wn by 5.7 %, so the bare
 // structure's values fail both tolerances (checked below).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -42,9 +41,12 @@ std::string damper(double c, double t_end, const std::string& extra) {
   return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n2, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(kM) +
          "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(kK) + ", " + num(c) +
          "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
-         "*MAT_ELASTIC\n1, " + num(kRho) + ", 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n"
-         "*PART\nball\n1, 0, 1\n*PART\nbox\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, " + box +
-         "\n*PARTICLE_SPHERE\n2, 1, " + num(kR) + "\n*CONTROL_TERMINATION\n" + num(t_end) + ",\n" + extra + "*END\n";
+         "*MAT_ELASTIC\n1, " +
+         num(kRho) +
+         ", 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n"
+         "*PART\nball\n1, 0, 1\n*PART\nbox\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, " +
+         box + "\n*PARTICLE_SPHERE\n2, 1, " + num(kR) + "\n*CONTROL_TERMINATION\n" + num(t_end) + ",\n" + extra +
+         "*END\n";
 }
 
 }  // namespace
@@ -75,15 +77,17 @@ TEST_CASE("added mass: a preloaded sphere in its box adds its mass to the free v
   REQUIRE(crossings.size() >= 6);
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double f = 1.0 / period;
-  std::printf("added mass: m/M = %.4f, dt %.3g; frequency %.8g Hz, with added mass %.8g (error %.2e), bare %.8g "
-              "(off by %.2e); largest sphere-box motion %.3g m; contacts %zu of 6 throughout; net force on the sphere <= %.3g N, "
-              "preload %.4g N\n",
-              kParticleMass / kM, run->dt(), f, f_added, f / f_added - 1, f_bare, f / f_bare - 1, worst_gap, min_contacts,
-              max_net_force, preload_force);
+  std::printf(
+      "added mass: m/M = %.4f, dt %.3g; frequency %.8g Hz, with added mass %.8g (error %.2e), bare %.8g "
+      "(off by %.2e); largest sphere-box motion %.3g m; contacts %zu of 6 throughout; net force on the sphere <= %.3g "
+      "N, "
+      "preload %.4g N\n",
+      kParticleMass / kM, run->dt(), f, f_added, f / f_added - 1, f_bare, f / f_bare - 1, worst_gap, min_contacts,
+      max_net_force, preload_force);
   CHECK(f == Approx(f_added).epsilon(1e-3));
   CHECK(std::abs(f / f_bare - 1) > 5e-3);  // the bare structure's frequency would fail the 0.1 % check
-  CHECK(worst_gap < 1e-3 * kR);             // the sphere moved with its box
-  CHECK(min_contacts == 6);                 // no contact opened
+  CHECK(worst_gap < 1e-3 * kR);            // the sphere moved with its box
+  CHECK(min_contacts == 6);                // no contact opened
   CHECK(max_net_force < 0.05 * preload_force);
 }
 
@@ -97,18 +101,19 @@ TEST_CASE("added mass: the forced amplitude matches the receptance of the struct
   const double phase = std::atan2(c * w, kK - m_total * w * w);
   const double bare = f0 / std::hypot(kK - kM * w * w, c * w);
   // Start on the steady state, node and sphere together: x(0) = -X sin phi, v(0) = X w cos phi.
-  const std::string extra = "*LOAD_NODE_SINE\n1, 3, " + num(f0) + ", " + num(hz) + "\n*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " +
-                            num(-amplitude * std::sin(phase)) + "\n*INITIAL_VELOCITY_NODE\n1, 0.0, 0.0, " +
-                            num(amplitude * w * std::cos(phase)) + "\n2, 0.0, 0.0, " + num(amplitude * w * std::cos(phase)) +
-                            "\n";
+  const std::string extra = "*LOAD_NODE_SINE\n1, 3, " + num(f0) + ", " + num(hz) +
+                            "\n*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " + num(-amplitude * std::sin(phase)) +
+                            "\n*INITIAL_VELOCITY_NODE\n1, 0.0, 0.0, " + num(amplitude * w * std::cos(phase)) +
+                            "\n2, 0.0, 0.0, " + num(amplitude * w * std::cos(phase)) + "\n";
   DeckRun run(damper(c, 5 * period, extra));
   // Least-squares fit x = a sin(w t) + b cos(w t) over whole periods.
   const SineFit fit = fit_node_sine(run, w);
   const double fitted_amplitude = fit.amplitude, fitted_phase = fit.phase;
-  std::printf("added mass, forced at 0.8 wn: amplitude %.8g (added-mass receptance %.8g, error %.2e; bare %.8g, off by "
-              "%.2e), phase %.6f rad (exact %.6f)\n",
-              fitted_amplitude, amplitude, fitted_amplitude / amplitude - 1, bare, fitted_amplitude / bare - 1, fitted_phase,
-              phase);
+  std::printf(
+      "added mass, forced at 0.8 wn: amplitude %.8g (added-mass receptance %.8g, error %.2e; bare %.8g, off by "
+      "%.2e), phase %.6f rad (exact %.6f)\n",
+      fitted_amplitude, amplitude, fitted_amplitude / amplitude - 1, bare, fitted_amplitude / bare - 1, fitted_phase,
+      phase);
   CHECK(fitted_amplitude == Approx(amplitude).epsilon(1e-3));
   CHECK(fitted_phase == Approx(phase).margin(1e-3));
   CHECK(std::abs(fitted_amplitude / bare - 1) > 1e-2);  // the bare structure's receptance would fail

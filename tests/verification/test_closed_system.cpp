@@ -14,7 +14,6 @@
 // cavities still obey action = reaction: the particles' wall forces sum to minus the cavities'
 // forces (solver.cavity_force()), which are the node reactions (history columns N.rx N.ry N.rz).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -55,7 +54,8 @@ void lattice(double cx, double s, int n, int first_id, double speed, std::string
 }
 
 const std::string kMaterials =
-    "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, 0, 2\n"
+    "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, "
+    "0, 2\n"
     "*CONTACT_PARTICLE\n0.0, 0.0, 1, 0.0, 1, 1.0\n";
 
 // The free master node (M = 0.05 kg, no constraint, no spring) with a 24 mm box and 8 spheres of 3 mm.
@@ -127,10 +127,11 @@ ClosedRun closed_run(double tssfac, long long steps) {
 TEST_CASE("closed system: momentum constant to round-off, energy drift below 1e-4 over 1e5 steps",
           "[verification][structure]") {
   const ClosedRun r = closed_run(1.0, 100000);
-  std::printf("closed system, default step (TSSFAC 1) dt %.4g: %lld impacts (contacts opened), %lld steps with a "
-              "contact; momentum error <= %.3g of the momentum scale; energy drift at the end %.3g, largest in "
-              "between %.3g; ledger |e_balance| <= %.3g of the energy, %.3g with the Verlet boundary term dt^2/8 sum |F|^2/m\n",
-              r.dt, r.impacts, r.contact_steps, r.worst_momentum, r.end_drift, r.worst_drift, r.worst_balance, r.worst_ledger);
+  std::printf(
+      "closed system, default step (TSSFAC 1) dt %.4g: %lld impacts (contacts opened), %lld steps with a "
+      "contact; momentum error <= %.3g of the momentum scale; energy drift at the end %.3g, largest in "
+      "between %.3g; ledger |e_balance| <= %.3g of the energy, %.3g with the Verlet boundary term dt^2/8 sum |F|^2/m\n",
+      r.dt, r.impacts, r.contact_steps, r.worst_momentum, r.end_drift, r.worst_drift, r.worst_balance, r.worst_ledger);
   CHECK(r.impacts > 100);  // enough impacts to mean something
   CHECK(r.worst_momentum < 1e-12);
   CHECK(r.end_drift < 1e-4);
@@ -140,21 +141,26 @@ TEST_CASE("closed system: momentum constant to round-off, energy drift below 1e-
   CHECK(r.worst_ledger < 1e-10);  // the drift is booked, exactly, as the contacts' (numerical) dissipation
 }
 
-TEST_CASE("two master nodes on springs: action = reaction between particles and cavities, momentum changes by "
-          "the ground springs' impulse",
-          "[verification][structure]") {
+TEST_CASE(
+    "two master nodes on springs: action = reaction between particles and cavities, momentum changes by "
+    "the ground springs' impulse",
+    "[verification][structure]") {
   // Node 1 (0.05 kg) on springs to ground along x, y, z; node 2 (0.08 kg, 0.1 m along x) on a spring
   // to ground along z; *ELEMENT_SPRING couples them along x, y, z. Each carries a box with 8 spheres.
-  std::string nodes = "1, 0.0, 0.0, 0.0\n2, 0.1, 0.0, 0.0\n", spheres, velocities = "1, 0.05, -0.1, 0.08\n2, -0.03, 0.07, 0.02\n";
+  std::string nodes = "1, 0.0, 0.0, 0.0\n2, 0.1, 0.0, 0.0\n", spheres,
+              velocities = "1, 0.05, -0.1, 0.08\n2, -0.03, 0.07, 0.02\n";
   lattice(0.0, 0.012, 2, 101, 0.8, nodes, spheres, velocities);
   lattice(0.1, 0.012, 2, 201, 0.6, nodes, spheres, velocities);
   const std::string deck =
-      "*KEYWORD\n*NODE\n" + nodes + "*ELEMENT_MASS\n1, 1, 0.05\n2, 2, 0.08\n*ELEMENT_SPRING_GROUND\n1, 1, 1, 2000.0, 0.5\n"
+      "*KEYWORD\n*NODE\n" + nodes +
+      "*ELEMENT_MASS\n1, 1, 0.05\n2, 2, 0.08\n*ELEMENT_SPRING_GROUND\n1, 1, 1, 2000.0, 0.5\n"
       "2, 1, 2, 2500.0, 0.5\n3, 1, 3, 3000.0, 0.3\n4, 2, 3, 1000.0, 0.2\n*ELEMENT_SPRING\n5, 1, 2, 1, 3000.0, 0.2\n"
-      "6, 1, 2, 2, 1500.0, 0.1\n7, 1, 2, 3, 2000.0, 0.0\n" + kMaterials +
-      "*CAVITY_BOX\n1, 1, 2, -0.012, -0.012, -0.012, 0.012, 0.012, 0.012\n2, 2, 2, 0.088, -0.012, -0.012, 0.112, 0.012, "
-      "0.012\n*PARTICLE_SPHERE\n" + spheres + "*INITIAL_VELOCITY_NODE\n" + velocities +
-      "*CONTROL_TERMINATION\n1.0e3, 30000\n*END\n";
+      "6, 1, 2, 2, 1500.0, 0.1\n7, 1, 2, 3, 2000.0, 0.0\n" +
+      kMaterials +
+      "*CAVITY_BOX\n1, 1, 2, -0.012, -0.012, -0.012, 0.012, 0.012, 0.012\n2, 2, 2, 0.088, -0.012, -0.012, 0.112, "
+      "0.012, "
+      "0.012\n*PARTICLE_SPHERE\n" +
+      spheres + "*INITIAL_VELOCITY_NODE\n" + velocities + "*CONTROL_TERMINATION\n1.0e3, 30000\n*END\n";
   DeckRun run(deck);
   const double dt = run->dt();
   // External force now: everything the particles and nodes feel, which leaves only the ground springs
@@ -195,10 +201,11 @@ TEST_CASE("two master nodes on springs: action = reaction between particles and 
     worst_momentum = std::max(worst_momentum, (momentum(run) - p0 - impulse).norm() / scale);
   }
   const Vec3 p_end = momentum(run);
-  std::printf("two master nodes: %lld steps with wall contacts (largest cavity force %.3g N); action + reaction <= "
-              "%.3g of the force scale; node reaction - cavity force <= %.3g N; momentum change %.3g of the scale, "
-              "minus the ground springs' impulse %.3g\n",
-              wall_steps, largest_wall, worst_action, worst_node, (p_end - p0).norm() / scale, worst_momentum);
+  std::printf(
+      "two master nodes: %lld steps with wall contacts (largest cavity force %.3g N); action + reaction <= "
+      "%.3g of the force scale; node reaction - cavity force <= %.3g N; momentum change %.3g of the scale, "
+      "minus the ground springs' impulse %.3g\n",
+      wall_steps, largest_wall, worst_action, worst_node, (p_end - p0).norm() / scale, worst_momentum);
   CHECK(wall_steps > 1000);
   CHECK(worst_action < 1e-12);
   CHECK(worst_node == 0.0);

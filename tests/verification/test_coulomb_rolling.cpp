@@ -22,9 +22,8 @@
 // Measured (dt = 1e-7 s, v0 = 0.1 m/s, mu = 0.3; TMODEL 1 along x and at 30 deg, TMODEL 2 with GAMT 20):
 //   onset error -9.8e-5 (the threshold's bias), final speed error -6.3e-7 (the arm r - delta), rolling
 //   speed spread 0 (exactly), slip in the rolling phase < 1e-15 v0, motion across the launch line < 2e-12 v0.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>

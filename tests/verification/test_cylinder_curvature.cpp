@@ -22,7 +22,6 @@
 // -4.3e-12; dropping d from r_c would already be -2.8e-6. (c) settled overlap error -1.3e-8 (gravity) and
 // +2.3e-10 (centrifugal), against +7.7 % for R_eff = R.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>

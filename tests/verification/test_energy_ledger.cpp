@@ -12,7 +12,6 @@
 // Each dissipation entry that must be positive is: the dashpot, friction and the normal laws'.
 // The spheres are soft (E = 2 GPa) to keep the step, and the test, short.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -38,8 +37,8 @@ std::string spheres() {
       for (double z : {-0.009, -0.003, 0.003, 0.009}) {
         nodes += std::to_string(id) + ", " + num(x) + ", " + num(y) + ", " + num(z) + "\n";
         list += std::to_string(id) + ", 1, " + num(kR) + "\n";
-        velocities += std::to_string(id) + ", " + num(0.3 * std::cos(1.3 * id)) + ", " + num(0.3 * std::sin(2.1 * id)) + ", " +
-                      num(0.3 * std::cos(0.7 * id + 1)) + ", " + num(50.0 * std::sin(id)) + ", 0.0, " +
+        velocities += std::to_string(id) + ", " + num(0.3 * std::cos(1.3 * id)) + ", " + num(0.3 * std::sin(2.1 * id)) +
+                      ", " + num(0.3 * std::cos(0.7 * id + 1)) + ", " + num(50.0 * std::sin(id)) + ", 0.0, " +
                       num(30.0 * std::cos(id)) + "\n";
         ++id;
       }
@@ -48,7 +47,8 @@ std::string spheres() {
 
 // The materials (the spheres' `material`, rigid walls), parts, the 30 mm box on node 1 and gravity.
 std::string box(const std::string& material) {
-  return material + "*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nbox\n2, 0, 2\n"
+  return material +
+         "*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nbox\n2, 0, 2\n"
          "*CAVITY_BOX\n1, 1, 2, -0.015, -0.015, -0.015, 0.015, 0.015, 0.015\n*LOAD_BODY_GRAVITY\n0.0, 0.0, -9.81\n";
 }
 
@@ -56,20 +56,25 @@ std::string box(const std::string& material) {
 // at 29 Hz (near the resonance with the spheres' mass) with 0.5 N.
 std::string forced(int tmodel, double t_end) {
   const double c = 2.0 * 0.02 * std::sqrt(kK * kMassNode);
-  return "*KEYWORD\n" + spheres() + box("*MAT_ELASTIC\n1, 7860.0, 2.0e9, 0.3\n") + "*ELEMENT_MASS\n1, 1, " + num(kMassNode) +
-         "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(kK) + ", " + num(c) + "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
-         "*CONTACT_PARTICLE\n0.3, 0.3, " + std::to_string(tmodel) + ", 0.0, 2, 0.7\n*LOAD_NODE_SINE\n1, 3, 0.5, 29.0\n"
-         "*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, 0.002\n*CONTROL_TERMINATION\n" + num(t_end) + ",\n*END\n";
+  return "*KEYWORD\n" + spheres() + box("*MAT_ELASTIC\n1, 7860.0, 2.0e9, 0.3\n") + "*ELEMENT_MASS\n1, 1, " +
+         num(kMassNode) + "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(kK) + ", " + num(c) +
+         "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
+         "*CONTACT_PARTICLE\n0.3, 0.3, " +
+         std::to_string(tmodel) +
+         ", 0.0, 2, 0.7\n*LOAD_NODE_SINE\n1, 3, 0.5, 29.0\n"
+         "*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, 0.002\n*CONTROL_TERMINATION\n" +
+         num(t_end) + ",\n*END\n";
 }
 
 // (c): the box moves 1 mm sin(2 pi 30 t) along z (3.6 g): by displacement (VAD 2) on a node without mass
 // (all translations held), or by velocity (VAD 0, 0.1885 sin(2 pi 30 t), a 2 mm peak-to-peak motion
 // from 0 up) on a node with a mass, whose kinetic energy the prescribed motion also supplies.
 std::string shaken(double t_end, bool by_velocity) {
-  const std::string motion = by_velocity ? "*ELEMENT_MASS\n1, 1, 0.1\n*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 0, 10, 1.0\n"
-                                           "*DEFINE_CURVE_FUNCTION\n10\n0.001*2*pi*30*sin(2*pi*30*TIME)\n"
-                                         : "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 10, 1.0\n"
-                                           "*DEFINE_CURVE_FUNCTION\n10\n0.001*sin(2*pi*30*TIME)\n";
+  const std::string motion = by_velocity
+                                 ? "*ELEMENT_MASS\n1, 1, 0.1\n*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 0, 10, 1.0\n"
+                                   "*DEFINE_CURVE_FUNCTION\n10\n0.001*2*pi*30*sin(2*pi*30*TIME)\n"
+                                 : "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 10, 1.0\n"
+                                   "*DEFINE_CURVE_FUNCTION\n10\n0.001*sin(2*pi*30*TIME)\n";
   return "*KEYWORD\n" + spheres() + box("*MAT_VISCOELASTIC_MAXWELL3\n1, 7860.0, 2.0e9, 5.0e8, 5.0e-5, 0.3\n") +
          "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" + motion + "*CONTACT_PARTICLE\n0.2, 0.2, 1, 0.0, 1\n" +
          "*CONTROL_TERMINATION\n" + num(t_end) + ",\n*END\n";
@@ -106,14 +111,16 @@ LedgerRun run_ledger(const std::string& deck, double output_dt) {
     }
   }
   output();
-  std::printf("  dt %.4g, %lld steps, %d outputs: worst |e_balance| / max(w_external, initial stored) = %.3g; "
-              "box amplitude over the second half %.3g mm\n",
-              run->dt(), run->steps(), r.outputs, r.worst, 1e3 * r.late_amplitude);
+  std::printf(
+      "  dt %.4g, %lld steps, %d outputs: worst |e_balance| / max(w_external, initial stored) = %.3g; "
+      "box amplitude over the second half %.3g mm\n",
+      run->dt(), run->steps(), r.outputs, r.worst, 1e3 * r.late_amplitude);
   const pdamp::EnergyLedger& e = r.end;
-  std::printf("  initial stored %.5g J, w_external %.5g J, stored now %.5g J, dissipated %.5g J: dashpot %.5g, "
-              "pp normal %.5g, pp friction %.5g, pw normal %.5g, pw friction %.5g; e_balance %.3g J\n",
-              e.initial_stored, e.w_external, e.stored(), e.dissipated(), e.e_dashpot, e.e_pp_normal, e.e_pp_friction,
-              e.e_pw_normal, e.e_pw_friction, e.balance());
+  std::printf(
+      "  initial stored %.5g J, w_external %.5g J, stored now %.5g J, dissipated %.5g J: dashpot %.5g, "
+      "pp normal %.5g, pp friction %.5g, pw normal %.5g, pw friction %.5g; e_balance %.3g J\n",
+      e.initial_stored, e.w_external, e.stored(), e.dissipated(), e.e_dashpot, e.e_pp_normal, e.e_pp_friction,
+      e.e_pw_normal, e.e_pw_friction, e.balance());
   return r;
 }
 
@@ -134,8 +141,8 @@ void check_dissipative(const LedgerRun& r, bool dashpot) {
   CHECK(e.e_pw_normal > 0.0);
   CHECK(r.most_negative_dashpot >= 0.0);
   CHECK(r.most_negative_friction > -1e-6);
-  std::printf("  lowest over the outputs, relative to the scale: dashpot %.3g, friction %.3g\n", r.most_negative_dashpot,
-              r.most_negative_friction);
+  std::printf("  lowest over the outputs, relative to the scale: dashpot %.3g, friction %.3g\n",
+              r.most_negative_dashpot, r.most_negative_friction);
 }
 
 }  // namespace
@@ -177,12 +184,13 @@ TEST_CASE("energy ledger: a shaken box of Lee-Radok viscoelastic spheres", "[ver
 TEST_CASE("energy ledger: a prescribed DOF before its BIRTH is free (a node on a spring vibrates at sqrt(k/m))",
           "[verification][structure]") {
   const double k = 4.0e4, mass = 1.0, x0 = 0.001, wn = std::sqrt(k / mass);
-  const std::string deck = "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) +
-                           "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " + num(k) +
-                           "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
-                           "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 10, 1.0, 0, 0.0, 1.0\n*DEFINE_CURVE\n10\n0.0, 0.0\n1.0, 0.0\n"
-                           "*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " + num(x0) +
-                           "\n*CONTROL_TIMESTEP\n1.0e-5,\n*CONTROL_TERMINATION\n0.1,\n*END\n";
+  const std::string deck =
+      "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) + "\n*ELEMENT_SPRING_GROUND\n1, 1, 3, " +
+      num(k) +
+      "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
+      "*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 2, 10, 1.0, 0, 0.0, 1.0\n*DEFINE_CURVE\n10\n0.0, 0.0\n1.0, 0.0\n"
+      "*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " +
+      num(x0) + "\n*CONTROL_TIMESTEP\n1.0e-5,\n*CONTROL_TERMINATION\n0.1,\n*END\n";
   DeckRun run(deck);
   double worst = 0.0, worst_balance = 0.0;
   while (!run->finished()) {
@@ -191,8 +199,9 @@ TEST_CASE("energy ledger: a prescribed DOF before its BIRTH is free (a node on a
     const pdamp::EnergyLedger e = run->energy();
     worst_balance = std::max(worst_balance, std::abs(e.balance()) / std::max(e.w_external, e.initial_stored));
   }
-  std::printf("prescribed DOF before BIRTH: max |u - x0 cos(wn t)| = %.3g x0; worst |e_balance| / initial stored %.3g\n",
-              worst / x0, worst_balance);
+  std::printf(
+      "prescribed DOF before BIRTH: max |u - x0 cos(wn t)| = %.3g x0; worst |e_balance| / initial stored %.3g\n",
+      worst / x0, worst_balance);
   CHECK(worst < 1e-3 * x0);
   CHECK(worst_balance < 1e-3);
 }
@@ -208,10 +217,11 @@ TEST_CASE("energy ledger: a prescribed DOF before its BIRTH is free (a node on a
 TEST_CASE("energy ledger: a prescribed velocity on a node with mass is reported at the full step",
           "[verification][structure]") {
   const double amplitude = 0.001 * 2 * M_PI * 30, mass = 0.1, dt = 1.0e-5;
-  const std::string deck = "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) +
-                           "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 0, 10, 1.0\n"
-                           "*DEFINE_CURVE_FUNCTION\n10\n0.001*2*pi*30*sin(2*pi*30*TIME)\n*CONTROL_TIMESTEP\n" + num(dt) +
-                           ",\n*CONTROL_TERMINATION\n0.1,\n*END\n";
+  const std::string deck =
+      "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) +
+      "\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n*BOUNDARY_PRESCRIBED_MOTION_NODE\n1, 3, 0, 10, 1.0\n"
+      "*DEFINE_CURVE_FUNCTION\n10\n0.001*2*pi*30*sin(2*pi*30*TIME)\n*CONTROL_TIMESTEP\n" +
+      num(dt) + ",\n*CONTROL_TERMINATION\n0.1,\n*END\n";
   DeckRun run(deck);
   double worst_velocity = 0.0, worst_balance = 0.0;
   while (!run->finished()) {
@@ -221,9 +231,10 @@ TEST_CASE("energy ledger: a prescribed velocity on a node with mass is reported 
     worst_balance = std::max(worst_balance, std::abs(run->energy().balance()));
   }
   const double ke_max = 0.5 * mass * amplitude * amplitude;
-  std::printf("prescribed velocity on a node with mass: |v - curve(t)| <= %.3g of the amplitude; |e_balance| <= %.3g "
-              "of the largest kinetic energy\n",
-              worst_velocity / amplitude, worst_balance / ke_max);
+  std::printf(
+      "prescribed velocity on a node with mass: |v - curve(t)| <= %.3g of the amplitude; |e_balance| <= %.3g "
+      "of the largest kinetic energy\n",
+      worst_velocity / amplitude, worst_balance / ke_max);
   CHECK(worst_velocity < 1e-5 * amplitude);
   CHECK(worst_balance < 1e-5 * ke_max);
 }

@@ -5,7 +5,6 @@
 //   contact time  T     = 2.868 (m*^2 / (R* E*^2 v))^(1/5)     (2.94 d_max / v)
 // within 0.5 % at the default time step, and restitution 1 within 1e-4.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/sphere.h"
@@ -70,8 +69,9 @@ TEST_CASE("Hertz impact: sphere on sphere matches the closed form", "[verificati
     INFO("impact speed " << v);
     const std::string deck = box_deck(
         "*NODE\n2, -0.0015, 0.0, 0.0\n3, 0.0015, 0.0, 0.0\n*PARTICLE_SPHERE\n2, 1, 0.001\n3, 1, 0.001\n"
-        "*INITIAL_VELOCITY_NODE\n2, " + std::to_string(v / 2) + "\n3, " + std::to_string(-v / 2) +
-        "\n*CONTROL_PARTICLE\n" + std::to_string(v) + "\n*CONTROL_TERMINATION\n1.0\n");
+        "*INITIAL_VELOCITY_NODE\n2, " +
+        std::to_string(v / 2) + "\n3, " + std::to_string(-v / 2) + "\n*CONTROL_PARTICLE\n" + std::to_string(v) +
+        "\n*CONTROL_TERMINATION\n1.0\n");
     DeckRun run(deck);
     const ImpactResult r = measure(
         run, [&] { return 2 * kR - (run.x(3) - run.x(2)).norm(); }, [&] { return run.force(2).norm(); },
@@ -85,9 +85,10 @@ TEST_CASE("Hertz impact: sphere on sphere matches the closed form", "[verificati
 TEST_CASE("Hertz impact: sphere on a rigid flat wall matches the closed form", "[verification][hertz]") {
   const double v = 0.5;
   // The floor of the box is z = -0.1; the sphere starts 0.5 mm above it, moving down.
-  const std::string deck = box_deck("*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-                                    "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
-                                    "*CONTROL_TERMINATION\n1.0\n");
+  const std::string deck = box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
+      "*CONTROL_TERMINATION\n1.0\n");
   DeckRun run(deck);
   const ImpactResult r = measure(
       run, [&] { return kR - (run.x(2).z() + 0.1); }, [&] { return run.force(2).norm(); },

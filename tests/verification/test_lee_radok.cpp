@@ -6,7 +6,6 @@
 // - in between the COR has a minimum; the normal force is never negative; the kinetic energy lost
 //   equals the ledger's e_pw_normal.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -35,10 +34,11 @@ Impact impact(double tau) {
   char material[160];
   std::snprintf(material, sizeof material, "*MAT_VISCOELASTIC_MAXWELL3\n1, %.17g, %.17g, %.17g, %.17g, %.17g\n", kRho,
                 kE0, kEinf, tau, kNu);
-  const std::string deck = box_deck("*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-                                    "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
-                                    "*CONTROL_TERMINATION\n1.0\n",
-                                    "-0.1, -0.1, -0.1, 0.1, 0.1, 0.1", material);
+  const std::string deck = box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n"
+      "*CONTROL_TERMINATION\n1.0\n",
+      "-0.1, -0.1, -0.1, 0.1, 0.1, 0.1", material);
   DeckRun run(deck);
   Impact r;
   const double ke0 = run->energy().ke_particles;

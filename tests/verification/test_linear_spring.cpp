@@ -4,7 +4,6 @@
 // and the automatic step is governed by this law's contact time: a fiftieth of the shorter contact,
 // sphere on sphere (m* = m/2), so the wall contact lasts 50 sqrt(2) = 70.7 steps.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/sphere.h"
@@ -17,10 +16,10 @@ TEST_CASE("linear spring impact: contact time, peak overlap and restitution of a
           "[verification][linear]") {
   const double kn = 1e10, v = 0.5, r = 0.001;
   // The floor of the box is z = -0.1; the sphere starts 1 um above it, moving down.
-  const std::string deck =
-      box_deck("*NODE\n2, 0.0, 0.0, -0.098999\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-               "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n*CONTACT_PARTICLE\n"
-               "0.0, 0.0, 1, 0.0, 3, 1.0, 1.0e10\n*CONTROL_TERMINATION\n1.0\n");
+  const std::string deck = box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.098999\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n0.5\n*CONTACT_PARTICLE\n"
+      "0.0, 0.0, 1, 0.0, 3, 1.0, 1.0e10\n*CONTROL_TERMINATION\n1.0\n");
   DeckRun run(deck);
   REQUIRE(run.step.governs == "contact time");
   const double m = pdamp::sphere_mass(7860.0, r);

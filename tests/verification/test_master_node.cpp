@@ -8,7 +8,6 @@
 // - The integrator's error falls at its theoretical order (2, velocity Verlet; the dashpot sees a
 //   predicted velocity so damping keeps the order).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -90,15 +89,15 @@ TEST_CASE("master node: forced response matches the analytic receptance at five 
     const double amplitude = f0 / std::hypot(kStiffness - kMass * w * w, c * w);
     const double phase = std::atan2(c * w, kStiffness - kMass * w * w);
     const double period = 2 * M_PI / w, dt = period / 500.0;
-    const std::string extra = "*LOAD_NODE_SINE\n1, 3, " + num(f0) + ", " + num(hz) + "\n*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " +
-                              num(-amplitude * std::sin(phase)) + "\n*INITIAL_VELOCITY_NODE\n1, 0.0, 0.0, " +
-                              num(amplitude * w * std::cos(phase)) + "\n";
+    const std::string extra = "*LOAD_NODE_SINE\n1, 3, " + num(f0) + ", " + num(hz) +
+                              "\n*INITIAL_DISPLACEMENT_NODE\n1, 0.0, 0.0, " + num(-amplitude * std::sin(phase)) +
+                              "\n*INITIAL_VELOCITY_NODE\n1, 0.0, 0.0, " + num(amplitude * w * std::cos(phase)) + "\n";
     DeckRun run(oscillator(zeta, dt, 5 * period, extra));
     // Least-squares fit x = a sin(w t) + b cos(w t) over whole periods.
     const SineFit fit = fit_node_sine(run, w);
     const double fitted_amplitude = fit.amplitude, fitted_phase = fit.phase;
-    std::printf("forced at %.2f wn: amplitude %.8g (exact %.8g), phase %.6f rad (exact %.6f)\n", ratio, fitted_amplitude,
-                amplitude, fitted_phase, phase);
+    std::printf("forced at %.2f wn: amplitude %.8g (exact %.8g), phase %.6f rad (exact %.6f)\n", ratio,
+                fitted_amplitude, amplitude, fitted_phase, phase);
     INFO("w / wn = " << ratio);
     CHECK(fitted_amplitude == Approx(amplitude).epsilon(1e-3));
     CHECK(fitted_phase == Approx(phase).margin(1e-3));

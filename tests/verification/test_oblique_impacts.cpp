@@ -28,9 +28,8 @@
 // <= 4.5e-6 (wall) / 1.3e-5 (pair) with NMODEL 2 at dt = 1e-7; without friction |KE change| <= 7.0e-5
 // (wall) / 3.7e-5 (pair) at dt = 1e-7, the wall's tangential velocity unchanged exactly, the pair's relative
 // angular momentum to 2e-14, no spin.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>

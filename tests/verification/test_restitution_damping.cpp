@@ -8,12 +8,11 @@
 // no clamp it returns e; with the clamp it does not; with pdamp's beta and the clamp it returns e;
 // and pdamp's run returns e within 1 %.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 
-#include "core/sphere.h"
 #include "contact/laws/restitution_damping.h"
+#include "core/sphere.h"
 #include "support/run_deck.h"
 
 using pdamp::test::box_deck;
@@ -48,10 +47,11 @@ double ode_restitution(double m, double r_eff, double e_eff, double beta, double
 }
 
 double pdamp_wall_restitution(double cor, double v) {
-  const std::string deck = box_deck("*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-                                    "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, " + std::to_string(-v) +
-                                    "\n*CONTACT_PARTICLE\n0.0, 0.0, 1, 0.0, 2, " + std::to_string(cor) +
-                                    "\n*CONTROL_PARTICLE\n" + std::to_string(v) + "\n*CONTROL_TERMINATION\n1.0\n");
+  const std::string deck = box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.0989\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, " +
+      std::to_string(-v) + "\n*CONTACT_PARTICLE\n0.0, 0.0, 1, 0.0, 2, " + std::to_string(cor) +
+      "\n*CONTROL_PARTICLE\n" + std::to_string(v) + "\n*CONTROL_TERMINATION\n1.0\n");
   DeckRun run(deck);
   bool touched = false;
   for (int k = 0; k < 10000000; ++k) {
@@ -78,8 +78,10 @@ TEST_CASE("Hertz with restitution damping returns the target COR", "[verificatio
       const double clamp_only = ode_restitution(m, kR, e_eff, beta_free, v, true);
       const double calibrated = ode_restitution(m, kR, e_eff, beta_clamped, v, true);
       const double measured = pdamp_wall_restitution(cor, v);
-      std::printf("NMODEL 2: target %.3f at %5.1f m/s: pdamp %.5f; ODE: free beta unclamped %.5f, clamped %.5f;"
-                  " calibrated beta clamped %.5f\n", cor, v, measured, unclamped, clamp_only, calibrated);
+      std::printf(
+          "NMODEL 2: target %.3f at %5.1f m/s: pdamp %.5f; ODE: free beta unclamped %.5f, clamped %.5f;"
+          " calibrated beta clamped %.5f\n",
+          cor, v, measured, unclamped, clamp_only, calibrated);
       CHECK(unclamped == Approx(cor).epsilon(0.002));
       CHECK(clamp_only > cor * 1.001);  // the clamp alone raises the COR
       CHECK(calibrated == Approx(cor).epsilon(0.002));

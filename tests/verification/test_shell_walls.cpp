@@ -4,7 +4,6 @@
 // the de-duplication the stiffness would double (peak force x 2^(2/5)); a drop just off the diagonal
 // has a face contact on one triangle and an edge contact on the other, and the edge one must go.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 
@@ -24,8 +23,9 @@ const char* kCube =
     "*PART\nshell walls\n3, 0, 2\n*CONSTRAINED_RIGID_SURFACE\n1, 3, 1\n";
 
 std::string deck(bool shell, double x, double y) {
-  std::string d = "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n"
-                  "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n";
+  std::string d =
+      "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n"
+      "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n";
   d += shell ? kCube : "*PART\nwalls\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.02, 0.02, 0.02\n";
   d += "*NODE\n2, " + std::to_string(x) + ", " + std::to_string(y) +
        ", 0.0015\n*PARTICLE_SPHERE\n2, 1, 0.001\n*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n"
@@ -56,8 +56,8 @@ Drop drop(bool shell, double x, double y) {
 
 TEST_CASE("shell walls: a drop on a shared facet edge is one flat-wall contact", "[verification][shell]") {
   const Drop box = drop(false, 0.01, 0.01);
-  const Drop diagonal = drop(true, 0.01, 0.01);  // the floor quad 11-14-13-12 splits along 11-13
-  const Drop face = drop(true, 0.015, 0.005);    // inside one triangle
+  const Drop diagonal = drop(true, 0.01, 0.01);     // the floor quad 11-14-13-12 splits along 11-13
+  const Drop face = drop(true, 0.015, 0.005);       // inside one triangle
   const Drop near = drop(true, 0.01 + 3e-6, 0.01);  // just off the diagonal: one face, one edge in reach
   CHECK(diagonal.peak_force == Approx(box.peak_force).epsilon(1e-9));
   CHECK(face.peak_force == Approx(box.peak_force).epsilon(1e-9));

@@ -1,9 +1,8 @@
 // verification.md item 13: the paper's Table 1. Each configuration of input_decks/table1/table1.k
 // (selected with -D CONFIG=k) carries the paper's total particle mass within 0.5 %; the
 // equivalent-mass row carries its lumped mass instead of particles.
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <regex>
 #include <string>
 

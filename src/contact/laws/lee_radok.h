@@ -36,8 +36,7 @@ struct LeeRadokNormal {
       p.ramp = 1.0;
     }
   }
-  [[gnu::always_inline]] static double force(ContactInput& c, const MaterialPair& p, double* history,
-                                             double& stored) {
+  [[gnu::always_inline]] static double force(ContactInput& c, const MaterialPair& p, double* history, double& stored) {
     const double u = c.overlap * std::sqrt(c.overlap);
     const double du = u - history[0];
     history[0] = u;

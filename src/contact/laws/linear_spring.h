@@ -25,7 +25,9 @@ struct LinearSpringNormal {
     if (!(m.contact.normal_stiffness > 0.0))
       throw InputError(m.contact.where, "CONTACT_PARTICLE", "KN", "NMODEL 3 needs a normal stiffness KN > 0");
   }
-  static void resolve(MaterialPair& p, const ContactSettings& s, double /*dt*/) { p.normal_stiffness = s.normal_stiffness; }
+  static void resolve(MaterialPair& p, const ContactSettings& s, double /*dt*/) {
+    p.normal_stiffness = s.normal_stiffness;
+  }
   [[gnu::always_inline]] static double force(ContactInput& c, const MaterialPair& p, double* /*history*/,
                                              double& stored) {
     const double f = p.normal_stiffness * c.overlap;

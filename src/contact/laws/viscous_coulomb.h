@@ -28,7 +28,9 @@ struct ViscousCoulombTangential {
       throw InputError(m.contact.where, "CONTACT_PARTICLE", "GAMT",
                        "TMODEL 2 needs a viscous friction coefficient GAMT > 0");
   }
-  static void resolve(MaterialPair& p, const ContactSettings& s, double /*dt*/) { p.viscous_friction = s.viscous_friction; }
+  static void resolve(MaterialPair& p, const ContactSettings& s, double /*dt*/) {
+    p.viscous_friction = s.viscous_friction;
+  }
   [[gnu::always_inline]] static Vec3 force(const ContactInput& c, const MaterialPair& p, double normal_force,
                                            double* /*history*/, double& stored) {
     stored = 0.0;

@@ -1,6 +1,5 @@
-#include "deck/keywords/keyword_families.h"
-
 #include "core/text.h"
+#include "deck/keywords/keyword_families.h"
 
 namespace pdamp {
 namespace {
@@ -18,8 +17,12 @@ void add_cavity(ModelBuilder& m, const ParsedCard& c, Cavity cavity) {
 }  // namespace
 
 KeywordSpec cavity_cylinder_keyword() {
-  KeywordSpec k{"CAVITY_CYLINDER", "a closed cylindrical cavity on a master node, with true curvature (pdamp)", {}, {},
-                false, nullptr};
+  KeywordSpec k{"CAVITY_CYLINDER",
+                "a closed cylindrical cavity on a master node, with true curvature (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
   CardSpec card1{{positive_id("CAVID", "cavity id"), positive_id("NID", "master node (with mass)"),
                   positive_id("PID", "wall part (its material)"),
                   optional_real("XC", 0.0, "length", Bounds(), "centre x"),
@@ -71,8 +74,8 @@ KeywordSpec cavity_box_keyword() {
       cav.centre = 0.5 * (cav.box_min + cav.box_max);
       for (int d = 0; d < 3; ++d)
         if (cav.box_max[d] <= cav.box_min[d])
-          c.fail(std::string(1, "XYZ"[d]) + "MAX", "must be greater than " + std::string(1, "XYZ"[d]) + "MIN (" +
-                                                       format_real(cav.box_min[d]) + ")");
+          c.fail(std::string(1, "XYZ"[d]) + "MAX",
+                 "must be greater than " + std::string(1, "XYZ"[d]) + "MIN (" + format_real(cav.box_min[d]) + ")");
       add_cavity(m, c, cav);
     }
   };
@@ -102,8 +105,12 @@ KeywordSpec element_shell_keyword() {
 }
 
 KeywordSpec constrained_rigid_surface_keyword() {
-  KeywordSpec k{"CONSTRAINED_RIGID_SURFACE", "a faceted cavity: a closed shell part linked to a master node (pdamp)",
-                {}, {}, false, nullptr};
+  KeywordSpec k{"CONSTRAINED_RIGID_SURFACE",
+                "a faceted cavity: a closed shell part linked to a master node (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
   k.repeat = {CardSpec{{positive_id("CAVID", "cavity id"), positive_id("PID", "shell part"),
                         positive_id("NID", "master node (with mass)")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {

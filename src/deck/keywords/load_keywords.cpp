@@ -1,8 +1,7 @@
-#include "deck/keywords/keyword_families.h"
-
 #include <cmath>
 
 #include "core/text.h"
+#include "deck/keywords/keyword_families.h"
 
 namespace pdamp {
 namespace {
@@ -14,7 +13,8 @@ FieldSpec dof_field() { return required_int("DOF", between(1, 3), "degree of fre
 
 // The header card shared by both curve keywords.
 CardSpec curve_header() {
-  return CardSpec{{positive_id("LCID", "curve id"), optional_int("SIDR", 0, between(0, 2), "LS-DYNA stress initialisation flag (unused)"),
+  return CardSpec{{positive_id("LCID", "curve id"),
+                   optional_int("SIDR", 0, between(0, 2), "LS-DYNA stress initialisation flag (unused)"),
                    optional_real("SFA", 1.0, "1", Bounds(), "abscissa scale (0 means 1)"),
                    optional_real("SFO", 1.0, "1", Bounds(), "ordinate scale (0 means 1)"),
                    optional_real("OFFA", 0.0, "abscissa", Bounds(), "abscissa offset"),
@@ -49,27 +49,30 @@ KeywordSpec load_body_gravity_keyword() {
 }
 
 KeywordSpec load_body_centrifugal_keyword() {
-  KeywordSpec k{"LOAD_BODY_CENTRIFUGAL", "the body load of a frame spinning about an axis (pdamp)", {}, {}, true, nullptr};
-  k.head = {CardSpec{{required_real("OMEGA", "rad/time", non_negative(), "spin rate"),
-                      optional_real("XC", 0.0, "length", Bounds(), "point on the axis, x"),
-                      optional_real("YC", 0.0, "length", Bounds(), "point on the axis, y"),
-                      optional_real("ZC", 0.0, "length", Bounds(), "point on the axis, z"),
-                      optional_real("AX", 0.0, "1", Bounds(), "axis x"), optional_real("AY", 0.0, "1", Bounds(), "axis y"),
-                      optional_real("AZ", 1.0, "1", Bounds(), "axis z (the axis defaults to z)"),
-                      optional_int("CORIOLIS", 0, between(0, 1), "1: include the Coriolis force")}}};
+  KeywordSpec k{
+      "LOAD_BODY_CENTRIFUGAL", "the body load of a frame spinning about an axis (pdamp)", {}, {}, true, nullptr};
+  k.head = {
+      CardSpec{{required_real("OMEGA", "rad/time", non_negative(), "spin rate"),
+                optional_real("XC", 0.0, "length", Bounds(), "point on the axis, x"),
+                optional_real("YC", 0.0, "length", Bounds(), "point on the axis, y"),
+                optional_real("ZC", 0.0, "length", Bounds(), "point on the axis, z"),
+                optional_real("AX", 0.0, "1", Bounds(), "axis x"), optional_real("AY", 0.0, "1", Bounds(), "axis y"),
+                optional_real("AZ", 1.0, "1", Bounds(), "axis z (the axis defaults to z)"),
+                optional_int("CORIOLIS", 0, between(0, 1), "1: include the Coriolis force")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     const ParsedCard& c = b.head()[0];
     const Vec3 axis = read_vec3(c, "AX", "AY", "AZ");
     if (axis.norm() == 0.0) c.fail("AX", "the axis (AX, AY, AZ) must not be zero");
-    m.model().centrifugal =
-        CentrifugalField{c.real("OMEGA"), read_vec3(c, "XC", "YC", "ZC"), axis.normalized(), c.integer("CORIOLIS") == 1, c.where()};
+    m.model().centrifugal = CentrifugalField{c.real("OMEGA"), read_vec3(c, "XC", "YC", "ZC"), axis.normalized(),
+                                             c.integer("CORIOLIS") == 1, c.where()};
   };
   return k;
 }
 
 KeywordSpec load_node_sine_keyword() {
-  KeywordSpec k{"LOAD_NODE_SINE", "a harmonic force AMPL sin(2 pi FREQ (t - TSTART) + PHASE) on a node (pdamp)", {}, {}, false,
-                nullptr};
+  KeywordSpec k{
+      "LOAD_NODE_SINE", "a harmonic force AMPL sin(2 pi FREQ (t - TSTART) + PHASE) on a node (pdamp)", {}, {}, false,
+      nullptr};
   k.repeat = {CardSpec{{positive_id("NID", "loaded node"), dof_field(),
                         required_real("AMPL", "force", Bounds(), "force amplitude"),
                         required_real("FREQ", "1/time", positive(), "frequency in Hz (cycles per time unit)"),
@@ -87,16 +90,19 @@ KeywordSpec load_node_sine_keyword() {
 }
 
 KeywordSpec load_node_sweep_keyword() {
-  KeywordSpec k{"LOAD_NODE_SWEEP", "a phase-continuous swept sine force: stepped, linear or logarithmic (pdamp)", {},
-                {}, false, nullptr};
-  k.repeat = {CardSpec{{positive_id("NID", "loaded node"), dof_field(),
-                        required_real("AMPL", "force", Bounds(), "force amplitude"),
-                        required_real("F1", "1/time", positive(), "first frequency (Hz)"),
-                        required_real("F2", "1/time", positive(), "last frequency (Hz); F2 < F1 sweeps down"),
-                        optional_int("MODE", 1, between(1, 3), "1 stepped, 2 linear, 3 logarithmic"),
-                        required_real("DWELL", "time", positive(),
-                                      "stepped: time held at each frequency; continuous: total sweep time"),
-                        optional_int("NSTEP", 0, non_negative(), "stepped: number of frequencies, F1 and F2 included")}}};
+  KeywordSpec k{"LOAD_NODE_SWEEP",
+                "a phase-continuous swept sine force: stepped, linear or logarithmic (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
+  k.repeat = {CardSpec{
+      {positive_id("NID", "loaded node"), dof_field(), required_real("AMPL", "force", Bounds(), "force amplitude"),
+       required_real("F1", "1/time", positive(), "first frequency (Hz)"),
+       required_real("F2", "1/time", positive(), "last frequency (Hz); F2 < F1 sweeps down"),
+       optional_int("MODE", 1, between(1, 3), "1 stepped, 2 linear, 3 logarithmic"),
+       required_real("DWELL", "time", positive(), "stepped: time held at each frequency; continuous: total sweep time"),
+       optional_int("NSTEP", 0, non_negative(), "stepped: number of frequencies, F1 and F2 included")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
@@ -154,13 +160,13 @@ KeywordSpec define_curve_function_keyword() {
     const ParsedCard& f = b.head()[1];
     const std::vector<ParameterValue>& params = m.model().parameters;
     try {
-      curve.function = Expression::compile(f.text("FUNCTION"), [&](const std::string& name)
-                                               -> std::optional<Expression::Binding> {
-        if (name == "TIME") return Expression::Binding{true, 0.0, 0};
-        for (const ParameterValue& p : params)
-          if (p.name == name) return Expression::Binding{false, p.value, 0};
-        return std::nullopt;
-      });
+      curve.function =
+          Expression::compile(f.text("FUNCTION"), [&](const std::string& name) -> std::optional<Expression::Binding> {
+            if (name == "TIME") return Expression::Binding{true, 0.0, 0};
+            for (const ParameterValue& p : params)
+              if (p.name == name) return Expression::Binding{false, p.value, 0};
+            return std::nullopt;
+          });
     } catch (const ExpressionError& e) {
       f.fail("FUNCTION", "malformed expression '" + f.text("FUNCTION") + "': " + e.what());
     }
@@ -178,8 +184,7 @@ KeywordSpec initial_velocity_node_keyword() {
                         optional_real("VZ", 0.0, "length/time", Bounds(), "velocity z"),
                         optional_real("VXR", 0.0, "rad/time", Bounds(), "angular velocity x"),
                         optional_real("VYR", 0.0, "rad/time", Bounds(), "angular velocity y"),
-                        optional_real("VZR", 0.0, "rad/time", Bounds(), "angular velocity z"),
-                        ignored_field("ICID")}}};
+                        optional_real("VZR", 0.0, "rad/time", Bounds(), "angular velocity z"), ignored_field("ICID")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
@@ -192,12 +197,16 @@ KeywordSpec initial_velocity_node_keyword() {
 }
 
 KeywordSpec initial_displacement_node_keyword() {
-  KeywordSpec k{"INITIAL_DISPLACEMENT_NODE", "the structure starts displaced, at rest: a ring-down release (pdamp)",
-                {}, {}, false, nullptr};
-  k.repeat = {CardSpec{{positive_id("NID", "structural node"),
-                        optional_real("UX", 0.0, "length", Bounds(), "displacement x"),
-                        optional_real("UY", 0.0, "length", Bounds(), "displacement y"),
-                        optional_real("UZ", 0.0, "length", Bounds(), "displacement z")}}};
+  KeywordSpec k{"INITIAL_DISPLACEMENT_NODE",
+                "the structure starts displaced, at rest: a ring-down release (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
+  k.repeat = {
+      CardSpec{{positive_id("NID", "structural node"), optional_real("UX", 0.0, "length", Bounds(), "displacement x"),
+                optional_real("UY", 0.0, "length", Bounds(), "displacement y"),
+                optional_real("UZ", 0.0, "length", Bounds(), "displacement z")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];

@@ -34,7 +34,10 @@ KeywordSpec mat_elastic_keyword() {
 
 KeywordSpec mat_viscoelastic_maxwell3_keyword() {
   KeywordSpec k{"MAT_VISCOELASTIC_MAXWELL3",
-                "a three-parameter Maxwell solid; contact by incremental modified Lee-Radok (pdamp)", {}, {}, false,
+                "a three-parameter Maxwell solid; contact by incremental modified Lee-Radok (pdamp)",
+                {},
+                {},
+                false,
                 nullptr};
   k.head = {CardSpec{{material_id(), required_real("RO", "mass/length^3", positive(), "density"),
                       required_real("E0", "force/length^2", positive(), "instantaneous modulus"),
@@ -57,8 +60,9 @@ KeywordSpec mat_viscoelastic_maxwell3_keyword() {
 }
 
 KeywordSpec mat_rigid_keyword() {
-  KeywordSpec k{"MAT_RIGID", "a rigid wall material; E and PR give its contact stiffness, E = 0 a rigid contact", {},
-                {}, false, nullptr};
+  KeywordSpec k{"MAT_RIGID", "a rigid wall material; E and PR give its contact stiffness, E = 0 a rigid contact",
+                {},          {},
+                false,       nullptr};
   CardSpec card1{{material_id(), required_real("RO", "mass/length^3", non_negative(), "density (unused for walls)"),
                   optional_real("E", 0.0, "force/length^2", non_negative(),
                                 "contact modulus of the wall (0: rigid, the particle alone deforms)"),
@@ -94,8 +98,8 @@ KeywordSpec part_keyword() {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[1];
       m.claim(IdSpace::Part, c.integer("PID"), c, "PID");
-      m.model().parts.push_back({c.integer("PID"), group[0].text("HEADING"), c.integer("SECID"), c.integer("MID"),
-                                 c.where()});
+      m.model().parts.push_back(
+          {c.integer("PID"), group[0].text("HEADING"), c.integer("SECID"), c.integer("MID"), c.where()});
     }
   };
   return k;
@@ -103,25 +107,28 @@ KeywordSpec part_keyword() {
 
 KeywordSpec mat_add_temperature_curves_keyword() {
   KeywordSpec k{"MAT_ADD_TEMPERATURE_CURVES",
-                "materials' properties against temperature: curve ids for E (E0), EINF, TAU, PR (pdamp)", {}, {},
-                false, nullptr};
+                "materials' properties against temperature: curve ids for E (E0), EINF, TAU, PR (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
   auto curve_field = [](const char* name, const char* meaning) {
     return optional_int(name, 0, non_negative(), meaning);
   };
-  k.repeat = {CardSpec{{material_id(),
-                        curve_field("LCE",
-                                    "curve of E against temperature (E0 for *MAT_VISCOELASTIC_MAXWELL3); 0: the card's"),
-                        curve_field("LCEINF", "curve of EINF against temperature (Maxwell3 only); 0: the card's"),
-                        curve_field("LCTAU", "curve of TAU against temperature (Maxwell3 only); 0: the card's"),
-                        curve_field("LCPR", "curve of PR against temperature; 0: the card's")}}};
+  k.repeat = {
+      CardSpec{{material_id(),
+                curve_field("LCE", "curve of E against temperature (E0 for *MAT_VISCOELASTIC_MAXWELL3); 0: the card's"),
+                curve_field("LCEINF", "curve of EINF against temperature (Maxwell3 only); 0: the card's"),
+                curve_field("LCTAU", "curve of TAU against temperature (Maxwell3 only); 0: the card's"),
+                curve_field("LCPR", "curve of PR against temperature; 0: the card's")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
       const int mid = c.integer("MID");
       for (const MaterialTemperatureCurves& t : m.model().temperature_curves)
         if (t.material == mid)
-          c.fail("MID", "material " + std::to_string(mid) + " already has temperature curves at " + t.where.file +
-                            ":" + std::to_string(t.where.line));
+          c.fail("MID", "material " + std::to_string(mid) + " already has temperature curves at " + t.where.file + ":" +
+                            std::to_string(t.where.line));
       m.model().temperature_curves.push_back(
           {mid, c.integer("LCE"), c.integer("LCEINF"), c.integer("LCTAU"), c.integer("LCPR"), c.where()});
     }

@@ -44,7 +44,8 @@ KeywordSpec database_history_node_keyword() {
 }
 
 KeywordSpec database_nodout_keyword() {
-  return interval_keyword<&OutputRequests::history_interval>("DATABASE_NODOUT", "how often history.csv is written", true);
+  return interval_keyword<&OutputRequests::history_interval>("DATABASE_NODOUT", "how often history.csv is written",
+                                                             true);
 }
 
 KeywordSpec database_glstat_keyword() {
@@ -52,15 +53,18 @@ KeywordSpec database_glstat_keyword() {
 }
 
 KeywordSpec database_vtk_keyword() {
-  return interval_keyword<&OutputRequests::vtk_interval>("DATABASE_VTK", "VTK frames of particles and cavities (pdamp)", false);
+  return interval_keyword<&OutputRequests::vtk_interval>("DATABASE_VTK", "VTK frames of particles and cavities (pdamp)",
+                                                         false);
 }
 
 KeywordSpec database_hdf5_keyword() {
-  return interval_keyword<&OutputRequests::hdf5_interval>("DATABASE_HDF5", "histories, energies and frames in results.h5 (pdamp)", false);
+  return interval_keyword<&OutputRequests::hdf5_interval>(
+      "DATABASE_HDF5", "histories, energies and frames in results.h5 (pdamp)", false);
 }
 
 KeywordSpec database_restart_keyword() {
-  return interval_keyword<&OutputRequests::restart_interval>("DATABASE_RESTART", "restart files with the complete state (pdamp)", false);
+  return interval_keyword<&OutputRequests::restart_interval>("DATABASE_RESTART",
+                                                             "restart files with the complete state (pdamp)", false);
 }
 
 }  // namespace pdamp

@@ -12,11 +12,11 @@ FieldSpec dof_field() { return required_int("DOF", between(1, 3), "degree of fre
 
 KeywordSpec node_keyword() {
   KeywordSpec k{"NODE", "nodes: structural (with a mass) and particle-centre nodes", {}, {}, false, nullptr};
-  k.repeat = {CardSpec{{node_id("NID", "node id"), optional_real("X", 0.0, "length", Bounds(), "x coordinate"),
-                        optional_real("Y", 0.0, "length", Bounds(), "y coordinate"),
-                        optional_real("Z", 0.0, "length", Bounds(), "z coordinate"), ignored_field("TC"),
-                        ignored_field("RC")},
-                       {8, 16, 16, 16, 8, 8}}};
+  k.repeat = {
+      CardSpec{{node_id("NID", "node id"), optional_real("X", 0.0, "length", Bounds(), "x coordinate"),
+                optional_real("Y", 0.0, "length", Bounds(), "y coordinate"),
+                optional_real("Z", 0.0, "length", Bounds(), "z coordinate"), ignored_field("TC"), ignored_field("RC")},
+               {8, 16, 16, 16, 8, 8}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
@@ -28,9 +28,11 @@ KeywordSpec node_keyword() {
 }
 
 KeywordSpec element_mass_keyword() {
-  KeywordSpec k{"ELEMENT_MASS", "a lumped mass on a node; a node with mass is a structural node", {}, {}, false, nullptr};
+  KeywordSpec k{"ELEMENT_MASS", "a lumped mass on a node; a node with mass is a structural node", {}, {}, false,
+                nullptr};
   k.repeat = {CardSpec{{node_id("EID", "element id"), node_id("NID", "node id"),
-                        required_real("MASS", "mass", non_negative(), "lumped mass (masses on one node add up)"), ignored_field("PID")}}};
+                        required_real("MASS", "mass", non_negative(), "lumped mass (masses on one node add up)"),
+                        ignored_field("PID")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
@@ -42,8 +44,12 @@ KeywordSpec element_mass_keyword() {
 }
 
 KeywordSpec element_spring_ground_keyword() {
-  KeywordSpec k{"ELEMENT_SPRING_GROUND", "a linear spring and dashpot from a node to ground along one DOF (pdamp)",
-                {}, {}, false, nullptr};
+  KeywordSpec k{"ELEMENT_SPRING_GROUND",
+                "a linear spring and dashpot from a node to ground along one DOF (pdamp)",
+                {},
+                {},
+                false,
+                nullptr};
   k.repeat = {CardSpec{{node_id("EID", "element id"), node_id("NID", "node id"), dof_field(),
                         required_real("K", "force/length", non_negative(), "spring stiffness"),
                         optional_real("C", 0.0, "force*time/length", non_negative(), "dashpot coefficient")}}};
@@ -59,8 +65,9 @@ KeywordSpec element_spring_ground_keyword() {
 }
 
 KeywordSpec element_spring_keyword() {
-  KeywordSpec k{"ELEMENT_SPRING", "a linear spring and dashpot between two structural nodes along one DOF (pdamp)",
-                {}, {}, false, nullptr};
+  KeywordSpec k{
+      "ELEMENT_SPRING", "a linear spring and dashpot between two structural nodes along one DOF (pdamp)", {}, {}, false,
+      nullptr};
   k.repeat = {CardSpec{{node_id("EID", "element id"), node_id("N1", "first node"), node_id("N2", "second node"),
                         dof_field(), required_real("K", "force/length", non_negative(), "spring stiffness"),
                         optional_real("C", 0.0, "force*time/length", non_negative(), "dashpot coefficient")}}};
@@ -96,7 +103,11 @@ KeywordSpec boundary_spc_node_keyword() {
 
 KeywordSpec boundary_prescribed_motion_node_keyword() {
   KeywordSpec k{"BOUNDARY_PRESCRIBED_MOTION_NODE",
-                "a node follows SF times a curve along one DOF (a shaker-driven cavity)", {}, {}, false, nullptr};
+                "a node follows SF times a curve along one DOF (a shaker-driven cavity)",
+                {},
+                {},
+                false,
+                nullptr};
   k.repeat = {CardSpec{{node_id("NID", "node id"), dof_field(),
                         optional_int("VAD", 0, between(0, 2), "0 velocity, 1 acceleration, 2 displacement"),
                         node_id("LCID", "curve id"), optional_real("SF", 1.0, "1", Bounds(), "scale on the curve"),

@@ -3,7 +3,6 @@
 // temporary directory holding only a copy of the deck (and its includes); stdout and stderr go
 // to a second directory, so the first must hold exactly the same files afterwards.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <set>
 #include <string>
@@ -17,14 +16,15 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
-using pdamp::test::RunOptions;
 using pdamp::test::run_pdamp;
+using pdamp::test::RunOptions;
 using pdamp::test::TempDir;
 using Result = pdamp::test::BinaryResult;
 
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> names;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) names.insert(fs::relative(entry.path(), dir).string());
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    names.insert(fs::relative(entry.path(), dir).string());
   return names;
 }
 

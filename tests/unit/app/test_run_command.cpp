@@ -1,7 +1,6 @@
 // `pdamp run` end to end: the outputs it writes, the same bytes on every run, and a failing run
 // that stops with exit status 1, a clear message, and what it had written kept.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 
 #include "support/run_binary.h"
@@ -20,8 +19,12 @@ std::string drop_deck(const std::string& timestep, const std::string& gravity = 
          "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n"
          "*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, 0, 2\n"
          "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
-         "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, " + gravity + "\n"
-         "*CONTROL_TERMINATION\n0.01\n*CONTROL_TIMESTEP\n" + timestep + "\n*DATABASE_HISTORY_NODE\n1, 2\n"
+         "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, " +
+         gravity +
+         "\n"
+         "*CONTROL_TERMINATION\n0.01\n*CONTROL_TIMESTEP\n" +
+         timestep +
+         "\n*DATABASE_HISTORY_NODE\n1, 2\n"
          "*DATABASE_NODOUT\n1.0e-4\n*DATABASE_GLSTAT\n1.0e-4\n*END\n";
 }
 
@@ -38,7 +41,8 @@ TEST_CASE("run: writes history.csv, energy.csv and pdamp.log beside the deck", "
   CHECK(std::count(history.begin(), history.end(), '\n') == 102);  // header, t = 0 and 100 outputs
   const std::string energy = read_file(out / "energy.csv");
   CHECK(energy.rfind("t,ke_particles,ke_structure,pe_springs,pe_contact,pe_body,w_external,e_dashpot,"
-                     "e_pp_normal,e_pp_friction,e_pw_normal,e_pw_friction,e_balance\n", 0) == 0);
+                     "e_pp_normal,e_pp_friction,e_pw_normal,e_pw_friction,e_balance\n",
+                     0) == 0);
   const std::string log = read_file(out / "pdamp.log");
   CHECK_THAT(log, Catch::Contains("Time step:") && Catch::Contains("particle-steps per second") &&
                       Catch::Contains("e_balance") && Catch::Contains("contact forces"));

@@ -2,7 +2,6 @@
 // named slot by slot, and a deck asking for a law that does not exist, or leaving out what a law
 // needs, is refused naming the field.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "contact/contact_laws.h"

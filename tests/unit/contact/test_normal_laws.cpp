@@ -1,7 +1,6 @@
 // Unit tests of the normal laws (contact/laws/normal_laws.h) against their formulas, and of the
 // Lee-Radok recursion against a directly evaluated hereditary integral (paper eq. 3).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -11,8 +10,8 @@
 #include "contact/laws/lee_radok.h"
 #include "contact/laws/linear_spring.h"
 #include "contact/laws/restitution_damping.h"
-#include "model/material.h"
 #include "contact/material_table.h"
+#include "model/material.h"
 
 using namespace pdamp;
 
@@ -73,7 +72,7 @@ TEST_CASE("damped Hertz: the LIGGGHTS damping term, clamped at zero", "[laws][no
   CHECK(c.normal_damping == Approx(gamma).epsilon(1e-14));
   CHECK(f == Approx(elastic + gamma * 0.3).epsilon(1e-14));
   CHECK(stored == Approx(0.4 * elastic * c.overlap).epsilon(1e-14));  // the spring's energy only
-  ContactInput leaving = contact(1e-9, -5.0);  // fast unloading: the damping would pull
+  ContactInput leaving = contact(1e-9, -5.0);                         // fast unloading: the damping would pull
   CHECK(HertzRestitutionNormal::force(leaving, p, nullptr, stored) == 0.0);
 }
 

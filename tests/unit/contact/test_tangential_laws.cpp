@@ -1,6 +1,5 @@
 // Unit tests of the tangential laws (contact/laws/tangential_laws.h).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "contact/laws/coulomb.h"

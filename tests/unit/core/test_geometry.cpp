@@ -1,8 +1,8 @@
 // core/geometry.h: the closest point on a triangle, against hand-worked points inside the face, on
 // each edge's region and each vertex's, for a right triangle in the z = 0 plane and for an inclined
 // one; and, for points all around, never farther than the nearest of a dense sample of the triangle.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/geometry.h"
@@ -30,8 +30,7 @@ void check_point(const Vec3& got, const Vec3& expected) {
 
 }  // namespace
 
-TEST_CASE("geometry: closest point on a right triangle, inside, on the edges and at the vertices",
-          "[core][geometry]") {
+TEST_CASE("geometry: closest point on a right triangle, inside, on the edges and at the vertices", "[core][geometry]") {
   // a = (0, 0, 0), b = (2, 0, 0), c = (0, 2, 0): the face is x, y >= 0, x + y <= 2 in z = 0.
   const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
   struct Case {

@@ -63,10 +63,10 @@ TEST_CASE("random: splitmix64 steps its counter by the golden-ratio increment, m
 }
 
 TEST_CASE("random: seeding and first outputs match the published definitions", "[core][random]") {
-  CHECK(Rng(7).state() == Rng::State{0x63cbe1e459320dd7ULL, 0x044c3cd7f43c661cULL, 0xe6984080bab12a02ULL,
-                                     0x953aeb70673e29cbULL});
-  CHECK(stream(Rng(7), 3) == std::vector<std::uint64_t>{0xb358faf74ef9765aULL, 0x475c3d964f482cd2ULL,
-                                                        0xd6f1d349952c7996ULL});
+  CHECK(Rng(7).state() ==
+        Rng::State{0x63cbe1e459320dd7ULL, 0x044c3cd7f43c661cULL, 0xe6984080bab12a02ULL, 0x953aeb70673e29cbULL});
+  CHECK(stream(Rng(7), 3) ==
+        std::vector<std::uint64_t>{0xb358faf74ef9765aULL, 0x475c3d964f482cd2ULL, 0xd6f1d349952c7996ULL});
   CHECK(stream(Rng(std::numeric_limits<std::uint64_t>::max()), 3) ==
         std::vector<std::uint64_t>{0x8f5520d52a7ead08ULL, 0xc476a018caa1802dULL, 0x81de31c0d260469eULL});
   CHECK(stream(Rng(1000003), 3) ==

@@ -3,7 +3,6 @@
 // One bad deck per case lives in tests/data/errors/; each breaks one thing in an otherwise
 // sound deck, so the intended error is the first one the reader hits.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -127,8 +126,7 @@ TEST_CASE("deck errors: a data line right after *KEYWORD", "[deck][errors]") {
 
 TEST_CASE("deck errors: a data line at the top of an included file", "[deck][errors]") {
   // inc/data_first.inc: a comment, a blank line, then data on line 3.
-  expect_error("data_before_keyword_in_include.k",
-               {"inc/data_first.inc", 3, "", "", "data line before any keyword"});
+  expect_error("data_before_keyword_in_include.k", {"inc/data_first.inc", 3, "", "", "data line before any keyword"});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -217,8 +215,7 @@ TEST_CASE("deck errors: DOF = 4 is out of range", "[deck][errors]") {
 }
 
 TEST_CASE("deck errors: EINF > E0 in *MAT_VISCOELASTIC_MAXWELL3", "[deck][errors]") {
-  expect_error("einf_above_e0.k",
-               {"einf_above_e0.k", 4, "MAT_VISCOELASTIC_MAXWELL3", "EINF", "must not exceed E0"});
+  expect_error("einf_above_e0.k", {"einf_above_e0.k", 4, "MAT_VISCOELASTIC_MAXWELL3", "EINF", "must not exceed E0"});
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -273,7 +270,8 @@ TEST_CASE("deck errors: a duplicate NID across an include names the first place"
 }
 
 TEST_CASE("deck errors: two *CONTROL_TERMINATION", "[deck][errors]") {
-  expect_error("duplicate_unique_keyword.k", {"duplicate_unique_keyword.k", 7, "CONTROL_TERMINATION", "", "given twice"});
+  expect_error("duplicate_unique_keyword.k",
+               {"duplicate_unique_keyword.k", 7, "CONTROL_TERMINATION", "", "given twice"});
   const pdamp::InputError e = read_error(deck("duplicate_unique_keyword.k"));
   CHECK_THAT(e.message(), EndsWith("the first is at " + deck("duplicate_unique_keyword.k") + ":2"));
 }
@@ -350,7 +348,8 @@ TEST_CASE("deck errors: cyclic *PARAMETER values P = &Q, Q = &P", "[deck][errors
 }
 
 TEST_CASE("deck errors: a *PARAMETER value that is not a number", "[deck][errors]") {
-  expect_error("parameter_not_a_number.k", {"parameter_not_a_number.k", 4, "PARAMETER", "VAL1", "'1.0.0' is not a number"});
+  expect_error("parameter_not_a_number.k",
+               {"parameter_not_a_number.k", 4, "PARAMETER", "VAL1", "'1.0.0' is not a number"});
 }
 
 TEST_CASE("deck errors: -D of a name the deck does not define", "[deck][errors]") {
@@ -416,8 +415,8 @@ TEST_CASE("deck errors: malformed expression 2*(3+", "[deck][errors]") {
 }
 
 TEST_CASE("deck errors: malformed expression sqrt(1, 2)", "[deck][errors]") {
-  expect_error("expression_arity.k", {"expression_arity.k", 4, "PARAMETER_EXPRESSION", "EXPRESSION",
-                                      "malformed expression 'sqrt(1, 2)'"});
+  expect_error("expression_arity.k",
+               {"expression_arity.k", 4, "PARAMETER_EXPRESSION", "EXPRESSION", "malformed expression 'sqrt(1, 2)'"});
   const pdamp::InputError e = read_error(deck("expression_arity.k"));
   CHECK_THAT(e.message(), Contains("argument"));
 }
@@ -457,8 +456,8 @@ TEST_CASE("deck errors: a deck that does not exist", "[deck][errors]") {
 
 TEST_CASE("deck errors: particles that overlap", "[deck][errors]") {
   // Nodes 2 and 4 overlap, as do 3 and 4: the pair first in the deck is named, at the later sphere.
-  expect_error("particles_overlap.k", {"particles_overlap.k", 24, "PARTICLE_SPHERE", "NID",
-                                       "the spheres of nodes 2 and 4 overlap (line 22)"});
+  expect_error("particles_overlap.k",
+               {"particles_overlap.k", 24, "PARTICLE_SPHERE", "NID", "the spheres of nodes 2 and 4 overlap (line 22)"});
 }
 
 TEST_CASE("deck errors: a particle outside every cavity", "[deck][errors]") {

@@ -1,6 +1,5 @@
 // The *PARAMETER_EXPRESSION grammar: precedence, functions, variables, and its errors.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/expression.h"
@@ -11,11 +10,12 @@ using pdamp::ExpressionError;
 namespace {
 
 double eval(const std::string& text) {
-  return Expression::compile(text, [](const std::string& name) -> std::optional<Expression::Binding> {
-           if (name == "A") return Expression::Binding{false, 3.0, 0};
-           if (name == "B_2") return Expression::Binding{false, -0.5, 0};
-           return std::nullopt;
-         })
+  return Expression::compile(text,
+                             [](const std::string& name) -> std::optional<Expression::Binding> {
+                               if (name == "A") return Expression::Binding{false, 3.0, 0};
+                               if (name == "B_2") return Expression::Binding{false, -0.5, 0};
+                               return std::nullopt;
+                             })
       .evaluate();
 }
 
@@ -43,7 +43,7 @@ TEST_CASE("expression: functions, pi and names", "[expression]") {
   CHECK(eval("max(4, A, 5, -1)") == 5.0);
   CHECK(eval("atan2(1, 1)") == Approx(M_PI / 4));
   CHECK(eval("log10(1000)") == Approx(3.0));
-  CHECK(eval("&A * 2") == 6.0);  // the &name spelling is accepted too
+  CHECK(eval("&A * 2") == 6.0);                      // the &name spelling is accepted too
   CHECK(eval("SQRT(a)") == Approx(std::sqrt(3.0)));  // case-insensitive
   CHECK(eval("choose(1, 10, 20, 30)") == 10.0);
   CHECK(eval("choose(A, 10, 20, 30)") == 30.0);
@@ -52,11 +52,11 @@ TEST_CASE("expression: functions, pi and names", "[expression]") {
 TEST_CASE("expression: constants fold, variables stay", "[expression]") {
   const Expression c = Expression::compile("2*pi*100", [](const std::string&) { return std::nullopt; });
   CHECK(c.is_constant());
-  const Expression f = Expression::compile("5.0e-4*sin(2*pi*100*TIME)", [](const std::string& n)
-                                               -> std::optional<Expression::Binding> {
-    if (n == "TIME") return Expression::Binding{true, 0.0, 0};
-    return std::nullopt;
-  });
+  const Expression f =
+      Expression::compile("5.0e-4*sin(2*pi*100*TIME)", [](const std::string& n) -> std::optional<Expression::Binding> {
+        if (n == "TIME") return Expression::Binding{true, 0.0, 0};
+        return std::nullopt;
+      });
   CHECK_FALSE(f.is_constant());
   const double t = 0.0025;  // a quarter period of 100 Hz
   CHECK(f.evaluate(&t) == Approx(5.0e-4));
@@ -71,14 +71,14 @@ TEST_CASE("expression: malformed input names the column", "[expression]") {
     }
     return -1;
   };
-  CHECK(column_of("2*(3+") == 6);      // ends where a value is expected
+  CHECK(column_of("2*(3+") == 6);  // ends where a value is expected
   CHECK(column_of("1 + ) ") == 5);
-  CHECK(column_of("foo(1)") == 1);     // unknown function
-  CHECK(column_of("sqrt(1, 2)") == 1); // wrong arity
-  CHECK(column_of("nope + 1") == 1);   // unknown name
-  CHECK(column_of("1 2") == 3);        // trailing garbage
+  CHECK(column_of("foo(1)") == 1);      // unknown function
+  CHECK(column_of("sqrt(1, 2)") == 1);  // wrong arity
+  CHECK(column_of("nope + 1") == 1);    // unknown name
+  CHECK(column_of("1 2") == 3);         // trailing garbage
   CHECK(column_of("") == 1);
-  CHECK(column_of("sqrt(-1)") == 1);   // not finite
+  CHECK(column_of("sqrt(-1)") == 1);  // not finite
   CHECK(column_of("1/0") == 1);
   CHECK(column_of("choose(4, 1, 2, 3)") == 1);  // out of range
   // Parentheses alone cost no evaluation stack; right-nested sums do, and are refused past the limit.

@@ -1,8 +1,7 @@
 // The keyword manual (docs/keywords.md) documents every keyword of the keyword table and every
 // field of every card, so the manual cannot fall behind the reader.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -130,7 +129,8 @@ TEST_CASE("every keyword heading of the manual names a keyword pdamp reads", "[d
     while (!h.empty() && std::isspace(static_cast<unsigned char>(h.back()))) h.pop_back();
     if (h.size() < 2 || h[0] != '*') continue;
     const std::string name = h.substr(1);
-    if (!std::all_of(name.begin(), name.end(), [](char c) { return std::isupper(static_cast<unsigned char>(c)) || c == '_'; }))
+    if (!std::all_of(name.begin(), name.end(),
+                     [](char c) { return std::isupper(static_cast<unsigned char>(c)) || c == '_'; }))
       continue;
     if (!names.count(name)) FAIL_CHECK("docs/keywords.md documents *" << name << ", which pdamp does not read");
   }

@@ -104,7 +104,7 @@ TEST_CASE("reader: *PARAMETER_EXPRESSION keeps commas inside the expression", "[
   const auto path = dir.write("d.k",
                               "*KEYWORD\n*PARAMETER_EXPRESSION\nR M, max(1.0, min(3.0, 2.0))\n"
                               "R     T   max(0.5, 0.25)\n"  // fixed format: 10 + 70
-                              "R A_LONGER_NAME, 2*T\n"     // free format, the first comma past column 10
+                              "R A_LONGER_NAME, 2*T\n"      // free format, the first comma past column 10
                               "*CONTROL_TERMINATION\n&T\n*NODE\n1\n*ELEMENT_MASS\n1,1,&M\n");
   const pdamp::Model m = read_deck(path);
   CHECK(m.node_mass(1) == 2.0);

@@ -1,8 +1,7 @@
 // Every deck shipped under input_decks/ reads, validates and builds its model: the examples of
 // the keyword manual and the paper's decks stay valid as the reader changes.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <exception>
 #include <filesystem>
 #include <string>

@@ -1,10 +1,9 @@
 // *DATABASE_HDF5: results.h5 (deck.md section 4, docs/outputs.md section 4), read back with the HDF5
 // C API: /history and /energy hold exactly the numbers of history.csv and energy.csv, the frames the
 // solver's particles in node order, the root the deck's text; h5dump reads the file.
-#include <catch2/catch.hpp>
-
 #include <hdf5.h>
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -31,9 +30,14 @@ std::string drop_deck(const std::string& timestep = "0.0", const std::string& gr
   return "*KEYWORD\n*TITLE\nh5 drop\n*UNITS\nm, kg, s\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n"
          "*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
          "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n"
-         "*PART\nwalls\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
-         "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, " + gravity + "\n"
-         "*CONTROL_TERMINATION\n0.01\n*CONTROL_TIMESTEP\n" + timestep + "\n*DATABASE_HISTORY_NODE\n1, 2\n"
+         "*PART\nwalls\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, "
+         "7\n"
+         "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, " +
+         gravity +
+         "\n"
+         "*CONTROL_TERMINATION\n0.01\n*CONTROL_TIMESTEP\n" +
+         timestep +
+         "\n*DATABASE_HISTORY_NODE\n1, 2\n"
          "*DATABASE_NODOUT\n5.0e-4\n*DATABASE_GLSTAT\n5.0e-4\n*DATABASE_HDF5\n5.0e-4\n*END\n";
 }
 

@@ -1,8 +1,7 @@
 // Restart files: a run stopped half way and continued with --restart writes the same history.csv and
 // energy.csv bytes as the uninterrupted run; SIGTERM ends a run with a restart file and exit 143.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 
 #include "io/restart_writer.h"
@@ -186,8 +185,8 @@ TEST_CASE("restart: a killed run leaves only .part CSVs; continued from its last
   const fs::path full = dir.path() / "full", killed = dir.path() / "killed";
   REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
   CHECK_THAT(h5dump("-a /run_status", full / "results.h5", dir.path()), Catch::Contains("\"finished\""));
-  REQUIRE(run_and_signal("run " + deck + " -o " + killed.string(), "KILL", killed / "restart_000003.h5",
-                         dir.path()) == 137);
+  REQUIRE(run_and_signal("run " + deck + " -o " + killed.string(), "KILL", killed / "restart_000003.h5", dir.path()) ==
+          137);
   // Nothing under a final name claims to be the whole run.
   CHECK(!fs::exists(killed / "history.csv"));
   CHECK(!fs::exists(killed / "energy.csv"));

@@ -1,8 +1,6 @@
 // *DATABASE_VTK frames (deck.md section 4, docs/outputs.md), read back with VTK's own XML reader:
 // particles in node order with the solver's values, cavity surfaces where their master nodes have
 // carried them, and frames.pvd listing every frame with its time.
-#include <catch2/catch.hpp>
-
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -12,6 +10,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -134,8 +133,9 @@ TEST_CASE("vtk: a particle frame holds every particle in node order with the sol
 
 TEST_CASE("vtk: the cavity surface moves with its master node under prescribed motion", "[vtk][io]") {
   // The box's master node follows ux = 2 mm sin(2 pi 50 t) (*BOUNDARY_PRESCRIBED_MOTION_NODE, VAD 2).
-  const std::string deck = std::string("*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n"
-                                       "*BOUNDARY_SPC_NODE\n1, 0, 0, 1, 1, 1, 1, 1\n") +
+  const std::string deck = std::string(
+                               "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n"
+                               "*BOUNDARY_SPC_NODE\n1, 0, 0, 1, 1, 1, 1, 1\n") +
                            kMaterials +
                            "*CAVITY_BOX\n1, 1, 2, -0.05, -0.04, -0.03, 0.05, 0.04, 0.03\n"
                            "*PARTICLE_GENERATE\n1, 1, 8, 0.005, 3\n"
@@ -176,8 +176,9 @@ TEST_CASE("vtk: the cavity surface moves with its master node under prescribed m
 TEST_CASE("vtk: cylinder and shell cavities are drawn on their walls", "[vtk][io]") {
   // A cylinder on an oblique axis (D 40 mm, L 60 mm) and a shell cube, on two master nodes; the
   // cube's node starts displaced (*INITIAL_DISPLACEMENT_NODE) and its surface with it.
-  const std::string deck = std::string("*KEYWORD\n*NODE\n1\n2\n*ELEMENT_MASS\n1, 1, 1.0\n2, 2, 1.0\n"
-                                       "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n2, 0, 1, 1, 0, 1, 1, 1\n") +
+  const std::string deck = std::string(
+                               "*KEYWORD\n*NODE\n1\n2\n*ELEMENT_MASS\n1, 1, 1.0\n2, 2, 1.0\n"
+                               "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n2, 0, 1, 1, 0, 1, 1, 1\n") +
                            kMaterials +
                            "*CAVITY_CYLINDER\n1, 1, 2, 0.1, 0.2, 0.3, 1.0, 1.0, 0.5\n0.04, 0.06\n"
                            "*NODE\n11, 0, 0, 0\n12, 0.02, 0, 0\n13, 0.02, 0.02, 0\n14, 0, 0.02, 0\n"
@@ -220,18 +221,20 @@ TEST_CASE("vtk: cylinder and shell cavities are drawn on their walls", "[vtk][io
     }
     (cavity->GetTuple1(cell) == 1.0 ? cylinder_cells : shell_cells) += 1;
   }
-  CHECK(shell_cells == 12);           // six quads split into triangles
+  CHECK(shell_cells == 12);              // six quads split into triangles
   CHECK(cylinder_cells >= 96 + 2 * 96);  // a fine mesh around, and the two end caps
 }
 
 TEST_CASE("vtk: pdamp run writes frames.pvd listing every frame with its time", "[vtk][io][app]") {
   TempDir dir;
-  const std::string deck = dir.write(
-      "drop.k", "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, 1.0\n"
-                "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" + std::string(kMaterials) +
-                "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
-                "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, -9.81\n"
-                "*CONTROL_TERMINATION\n0.01\n*DATABASE_VTK\n1.0e-3\n*END\n");
+  const std::string deck =
+      dir.write("drop.k",
+                "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, 1.0\n"
+                "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n" +
+                    std::string(kMaterials) +
+                    "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
+                    "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, -9.81\n"
+                    "*CONTROL_TERMINATION\n0.01\n*DATABASE_VTK\n1.0e-3\n*END\n");
   // A frame left by an earlier, longer run into the same folder: gone once this run starts.
   dir.write("drop/frames/particles_000099.vtp", "stale");
   const auto r = pdamp::test::run_pdamp("run " + deck, dir.path());
@@ -242,8 +245,9 @@ TEST_CASE("vtk: pdamp run writes frames.pvd listing every frame with its time", 
   CHECK(pvd.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\"", 0) == 0);
   CHECK(pvd.find("</Collection>\n</VTKFile>\n") != std::string::npos);
 
-  const std::regex entry("<DataSet timestep=\"([^\"]+)\" group=\"\" part=\"([01])\" name=\"(particles|cavity)\" "
-                         "file=\"(frames/[a-z]+_[0-9]{6}\\.vtp)\"/>");
+  const std::regex entry(
+      "<DataSet timestep=\"([^\"]+)\" group=\"\" part=\"([01])\" name=\"(particles|cavity)\" "
+      "file=\"(frames/[a-z]+_[0-9]{6}\\.vtp)\"/>");
   std::vector<double> times;
   int index = 0;
   for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it, ++index) {

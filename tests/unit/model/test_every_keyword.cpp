@@ -1,6 +1,5 @@
 // Every keyword of deck.md section 2 read into the model with its values (tests/data/every_keyword).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/sphere.h"
@@ -33,7 +32,7 @@ TEST_CASE("every keyword: structure", "[keywords]") {
   const pdamp::Model& m = model();
   CHECK(m.node_mass(1) == 0.75);  // two mass elements add up
   CHECK(m.node_mass(2) == 1.0);
-  CHECK(m.is_structural(3));      // massless but fixed and prescribed in x, y, z
+  CHECK(m.is_structural(3));  // massless but fixed and prescribed in x, y, z
   REQUIRE(m.springs.size() == 2);
   CHECK(m.springs[0].node2 == 0);
   CHECK(m.springs[0].dof == 3);

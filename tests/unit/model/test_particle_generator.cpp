@@ -1,9 +1,8 @@
 // The reproducible random numbers (core/random.h) and the *PARTICLE_GENERATE placement
 // (model/particle_generator.h).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -109,7 +108,8 @@ void check_mean(double sum, size_t n, double expected, double sd) {
 
 // A count out of n with probability 1/2, within 5 binomial standard deviations.
 void check_half(size_t count, size_t n) {
-  CHECK(std::abs(static_cast<double>(count) - 0.5 * static_cast<double>(n)) < 5 * std::sqrt(0.25 * static_cast<double>(n)));
+  CHECK(std::abs(static_cast<double>(count) - 0.5 * static_cast<double>(n)) <
+        5 * std::sqrt(0.25 * static_cast<double>(n)));
 }
 
 }  // namespace
@@ -164,15 +164,15 @@ TEST_CASE("Rng: splitmix64 seeding and the first outputs of fixed seeds", "[gene
   CHECK(pdamp::splitmix64(x) == 0x06c45d188009454fULL);
   CHECK(pdamp::splitmix64(x) == 0xf88bb8a8724c81ecULL);
 
-  CHECK(Rng(0).state() == Rng::State{0xe220a8397b1dcdafULL, 0x6e789e6aa1b965f4ULL, 0x06c45d188009454fULL,
-                                     0xf88bb8a8724c81ecULL});
+  CHECK(Rng(0).state() ==
+        Rng::State{0xe220a8397b1dcdafULL, 0x6e789e6aa1b965f4ULL, 0x06c45d188009454fULL, 0xf88bb8a8724c81ecULL});
   Rng zero(0);
   CHECK(zero.next() == 0x99ec5f36cb75f2b4ULL);
   CHECK(zero.next() == 0xbf6e1f784956452aULL);
 
   Rng one(1);
-  CHECK(one.state() == Rng::State{0x910a2dec89025cc1ULL, 0xbeeb8da1658eec67ULL, 0xf893a2eefb32555eULL,
-                                  0x71c18690ee42c90bULL});
+  CHECK(one.state() ==
+        Rng::State{0x910a2dec89025cc1ULL, 0xbeeb8da1658eec67ULL, 0xf893a2eefb32555eULL, 0x71c18690ee42c90bULL});
   const std::uint64_t expected_one[] = {0xb3f2af6d0fc710c5ULL, 0x853b559647364ceaULL, 0x92f89756082a4514ULL,
                                         0x642e1c7bc266a3a7ULL, 0xb27a48e29a233673ULL};
   for (std::uint64_t e : expected_one) CHECK(one.next() == e);
@@ -244,7 +244,8 @@ TEST_CASE("generator: a box, one radius; the first centres are pinned", "[genera
   check_placement(s, g, c);
   for (const ParticleSphere& p : s) CHECK(p.radius == 0.03);
   // From the Python transcription: x = fma((hi - r) - (lo + r), uniform(), lo + r), rounded once (exact
-  // rational arithmetic, then float()), axes x, y, z in turn, first sphere first. A deliberate change of the draw order changes every deck's placement.
+  // rational arithmetic, then float()), axes x, y, z in turn, first sphere first. A deliberate change of the draw order
+  // changes every deck's placement.
   CHECK(s[0].position.x() == 1.3891183754285978);
   CHECK(s[0].position.y() == 0.2920261557053572);
   CHECK(s[0].position.z() == 0.8192498141638346);

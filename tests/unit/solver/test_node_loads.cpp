@@ -10,7 +10,6 @@
 //   value(t) = SFO (f(t / SFA - OFFA) + OFFO); applied to a free mass, its velocity at T is
 //   (1/m) int_0^T F dt (velocity Verlet integrates the force with the trapezoidal rule).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -63,8 +62,8 @@ bool active_at(const SweepLoad& s, double t) {
 
 // A free lumped mass (no spring, no constraint) with `loads`, stepped at dt to t_end.
 std::string free_mass(double mass, double dt, double t_end, const std::string& loads) {
-  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) + "\n*CONTROL_TERMINATION\n" + num(t_end) +
-         ",\n*CONTROL_TIMESTEP\n" + num(dt) + ",\n" + loads + "*END\n";
+  return "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 1, " + num(mass) + "\n*CONTROL_TERMINATION\n" +
+         num(t_end) + ",\n*CONTROL_TIMESTEP\n" + num(dt) + ",\n" + loads + "*END\n";
 }
 
 void run_to_end(DeckRun& run) {
@@ -128,7 +127,8 @@ TEST_CASE("linear sweep: phase 2 pi (F1 t + (F2 - F1) t^2 / (2 T)), frequency li
       // The frequency is the phase's rate: (phase(t + h) - phase(t - h)) / (2 h) / 2 pi.
       if (i > 0 && i < 30) {
         const double h = 1e-6;
-        CHECK((phase_of(s, t + h) - phase_of(s, t - h)) / (2 * h) / (2 * M_PI) == Approx(frequency_of(s, t)).epsilon(1e-7));
+        CHECK((phase_of(s, t + h) - phase_of(s, t - h)) / (2 * h) / (2 * M_PI) ==
+              Approx(frequency_of(s, t)).epsilon(1e-7));
       }
     }
     CHECK_FALSE(active_at(s, T + 1e-9));
@@ -144,11 +144,13 @@ TEST_CASE("logarithmic sweep: phase 2 pi F1 T / ln(F2/F1) ((F2/F1)^(t/T) - 1), o
     const double r = f2 / f1;
     for (int i = 0; i <= 25; ++i) {
       const double t = T * i / 25.0 * (1 - 1e-12);
-      CHECK(phase_of(s, t) == Approx(2 * M_PI * f1 * T / std::log(r) * (std::pow(r, t / T) - 1)).epsilon(1e-12).margin(1e-13));
+      CHECK(phase_of(s, t) ==
+            Approx(2 * M_PI * f1 * T / std::log(r) * (std::pow(r, t / T) - 1)).epsilon(1e-12).margin(1e-13));
       CHECK(frequency_of(s, t) == Approx(f1 * std::pow(r, t / T)).epsilon(1e-12));
       if (i > 0 && i < 25) {
         const double h = 1e-6;
-        CHECK((phase_of(s, t + h) - phase_of(s, t - h)) / (2 * h) / (2 * M_PI) == Approx(frequency_of(s, t)).epsilon(1e-7));
+        CHECK((phase_of(s, t + h) - phase_of(s, t - h)) / (2 * h) / (2 * M_PI) ==
+              Approx(frequency_of(s, t)).epsilon(1e-7));
       }
     }
     CHECK(frequency_of(s, T * (1 - 1e-12)) == Approx(f2).epsilon(1e-9));
@@ -181,7 +183,8 @@ TEST_CASE("sine load: AMPL sin(2 pi FREQ (t - TSTART) + PHASE) inside [TSTART, T
   }
   // TEND 0: to the end of the run.
   l.t_end = 0.0;
-  CHECK(pdamp::sine_force(l, 100.0 + 1.0 / 240.0) == Approx(5.0 * std::sin(2 * M_PI * 60.0 * (100.0 + 1.0 / 240.0 - 0.1) + M_PI / 6)).epsilon(1e-9));
+  CHECK(pdamp::sine_force(l, 100.0 + 1.0 / 240.0) ==
+        Approx(5.0 * std::sin(2 * M_PI * 60.0 * (100.0 + 1.0 / 240.0 - 0.1) + M_PI / 6)).epsilon(1e-9));
   CHECK(pdamp::sine_force(l, 0.05) == 0.0);
 }
 
@@ -190,8 +193,9 @@ TEST_CASE("loads on a free mass: the velocity is the integral of F / m (sine win
   // A sine from TSTART 0.013 to TEND 0.05 (30 deg), then a stepped sweep 40 -> 10 Hz (4 steps of 0.02)
   // on DOF 1, and on DOF 2 a linear sweep; after both the force is zero and the mass coasts.
   const double m = 0.5, dt = 1.0e-6, a1 = 3.0, a2 = 2.0;
-  const std::string loads = "*LOAD_NODE_SINE\n1, 3, " + num(a1) + ", 50.0, 30.0, 0.013, 0.05\n*LOAD_NODE_SWEEP\n1, 1, " +
-                            num(a2) + ", 40.0, 10.0, 1, 0.02, 4\n1, 2, " + num(a2) + ", 20.0, 80.0, 2, 0.07\n";
+  const std::string loads = "*LOAD_NODE_SINE\n1, 3, " + num(a1) +
+                            ", 50.0, 30.0, 0.013, 0.05\n*LOAD_NODE_SWEEP\n1, 1, " + num(a2) +
+                            ", 40.0, 10.0, 1, 0.02, 4\n1, 2, " + num(a2) + ", 20.0, 80.0, 2, 0.07\n";
   DeckRun run(free_mass(m, dt, 0.1, loads));
   double quiet = 0.0;  // the largest force after everything has ended (t > 0.08)
   while (!run->finished()) {
@@ -277,7 +281,8 @@ TEST_CASE("*LOAD_NODE_POINT with *DEFINE_CURVE_FUNCTION: scaled expression of TI
   const double m = 0.2, dt = 1.0e-6, T = 0.05, sf = 0.8;
   const std::string deck = free_mass(m, dt, T,
                                      "*DEFINE_CURVE_FUNCTION\n3, 0, 0.5, 2.0, 0.01, 1.0\n5*sin(2*pi*50*TIME) + 2*TIME\n"
-                                     "*LOAD_NODE_POINT\n1, 2, 3, " + num(sf) + "\n");
+                                     "*LOAD_NODE_POINT\n1, 2, 3, " +
+                                         num(sf) + "\n");
   DeckRun run(deck);
   const pdamp::Curve& c = *run.model->curve(3);
   for (double t : {0.0, 0.013, 0.04}) {
@@ -288,7 +293,8 @@ TEST_CASE("*LOAD_NODE_POINT with *DEFINE_CURVE_FUNCTION: scaled expression of TI
   auto G = [](double a) { return -5 * std::cos(2 * M_PI * 50 * a) / (2 * M_PI * 50) + a * a; };
   const double exact = sf / m * (2 * T + G(2 * T - 0.01) - G(-0.01));
   const double vy = run->structure().nodes[0].v.y();
-  std::printf("function curve load: v(T) = %.12g, int F/m = %.12g (relative %.3g)\n", vy, exact, std::abs(vy / exact - 1));
+  std::printf("function curve load: v(T) = %.12g, int F/m = %.12g (relative %.3g)\n", vy, exact,
+              std::abs(vy / exact - 1));
   // Trapezoidal error: dt^2 / 12 |F'(T) - F'(0)| / m, F' ~ sf 2 5 (2 pi 50) 2: ~1e-9 here.
   CHECK(vy == Approx(exact).epsilon(1e-7));
 }
@@ -298,9 +304,10 @@ TEST_CASE("a curve load on a particle node: the free sphere's velocity is int F 
   // F = SF t (curve (0,0)-(1,1)) along x: v(T) = SF T^2 / (2 m).
   const double r = 0.001, rho = 7860.0, sf = 2.0e-3, T = 0.02, dt = 1.0e-6;
   const double mass = pdamp::sphere_mass(rho, r);
-  const std::string deck = pdamp::test::box_deck("*NODE\n2, 0.0, 0.0, 0.0\n*PARTICLE_SPHERE\n2, 1, 0.001\n*DEFINE_CURVE\n5\n0.0, 0.0\n1.0, 1.0\n"
-                                                 "*LOAD_NODE_POINT\n2, 1, 5, " + num(sf) + "\n*CONTROL_TIMESTEP\n" + num(dt) +
-                                                 ",\n*CONTROL_TERMINATION\n" + num(T) + ",\n");
+  const std::string deck = pdamp::test::box_deck(
+      "*NODE\n2, 0.0, 0.0, 0.0\n*PARTICLE_SPHERE\n2, 1, 0.001\n*DEFINE_CURVE\n5\n0.0, 0.0\n1.0, 1.0\n"
+      "*LOAD_NODE_POINT\n2, 1, 5, " +
+      num(sf) + "\n*CONTROL_TIMESTEP\n" + num(dt) + ",\n*CONTROL_TERMINATION\n" + num(T) + ",\n");
   DeckRun run(deck);
   while (!run->finished()) run->step();
   const double exact = sf * T * T / (2 * mass);

@@ -1,7 +1,6 @@
 // The particles' one field list: resize, reorder and message packing reach every field, so a new
 // field cannot be left out of any of them.
 #include <catch2/catch.hpp>
-
 #include <cstring>
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 // starts its own Xvfb and writes a PNG of the requested size; the PNG is read back with VTK and its
 // pixels inspected. Set PDAMP_PLOT_KEEP=FOLDER to keep the PNGs there and look at them.
 #include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>

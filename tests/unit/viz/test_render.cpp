@@ -3,7 +3,6 @@
 // read back with VTK and their pixels inspected. These tests run in their own binary under one
 // ctest RESOURCE_LOCK (tests/CMakeLists.txt).
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -69,7 +68,7 @@ Census census(const fs::path& png) {
       const auto* p = image.pixel(x, y);
       const int r = p[0], g = p[1], b = p[2];
       c.colours.insert(r << 16 | g << 8 | b);
-      if (r > 35 && b > 45 && g * 2 < r) ++c.low;  // viridis 0: (0.27, 0.00, 0.33), shaded
+      if (r > 35 && b > 45 && g * 2 < r) ++c.low;     // viridis 0: (0.27, 0.00, 0.33), shaded
       if (r > 110 && g > 110 && b * 2 < g) ++c.high;  // viridis 1: (0.99, 0.91, 0.14), shaded
     }
   return c;
@@ -77,15 +76,14 @@ Census census(const fs::path& png) {
 
 }  // namespace
 
-TEST_CASE("render: with no display, PNGs of the requested size with spheres in the speed colours",
-          "[render][viz]") {
+TEST_CASE("render: with no display, PNGs of the requested size with spheres in the speed colours", "[render][viz]") {
   TempDir s;
   const fs::path out = frames(s);
   const Result r = run_in_env("-u DISPLAY", "render '" + out.string() + "' --size 400x300", s.path());
   INFO(r.err);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.out, Catch::Contains("frames: 3") && Catch::Contains("size: 400x300") &&
-                        Catch::Contains("(Xvfb)") && Catch::Contains("seconds_per_frame: "));
+  CHECK_THAT(r.out, Catch::Contains("frames: 3") && Catch::Contains("size: 400x300") && Catch::Contains("(Xvfb)") &&
+                        Catch::Contains("seconds_per_frame: "));
   for (const char* name : {"frame_000000.png", "frame_000001.png", "frame_000002.png"}) {
     INFO(name);
     const Census c = census(out / "render" / name);
