@@ -1,6 +1,6 @@
 #pragma once
-// The contact force pass, specialised at compile time for one normal and one tangential law (the
-// few combinations are instantiated in contact_forces.cpp). Per contact it finds the geometry,
+// The contact force pass, specialised at compile time for one normal and one tangential law (every
+// pair of registered laws is instantiated by contact_laws.cpp). Per contact it finds the geometry,
 // evaluates the laws, applies forces and torques to both sides, and integrates the work the contact
 // absorbs with the trapezoidal rule that matches velocity Verlet, so the energy ledger balances.
 //
@@ -62,14 +62,27 @@ struct ContactContext {
   bool has_facets = false;      ///< some wall is a triangle (facet duplicates must be resolved)
 };
 
+/// What one contact does to its particles in a step: the force on i (j takes -force), the torques,
+/// and the work it absorbed. The pass applies it at once; a pass that computed the outcomes apart
+/// (on threads) and applied them per particle in list order would give the same bits.
+struct ContactOutcome {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
+  double work_normal = 0.0, work_tangential = 0.0;  ///< subtracted from the ledger's totals
+  bool touching = false;                            ///< force and torques apply
+  bool counts_work = false;                         ///< touching, or opened this step (the old force's last half step)
+};
+
 template <class Normal, class Tangential>
 struct ForceKernel {
   static constexpr int kStride = kWorkSlots + Normal::kHistory + Tangential::kHistory;
 
-  static void apply_work(double* h, const Vec3& fn, const Vec3& ft, const Vec3& v_rel, double dt, double& normal,
-                         double& tangential) {
-    normal -= 0.5 * dt * (Vec3(h[0], h[1], h[2]) + fn).dot(v_rel);
-    tangential -= 0.5 * dt * (Vec3(h[3], h[4], h[5]) + ft).dot(v_rel);
+  /// The work of the contact's force over the step (trapezoidal, as velocity Verlet moves), into
+  /// `o`; the step's forces become the history's last forces.
+  static void apply_work(double* h, const Vec3& fn, const Vec3& ft, const Vec3& v_rel, double dt, ContactOutcome& o) {
+    o.work_normal = 0.5 * dt * (Vec3(h[0], h[1], h[2]) + fn).dot(v_rel);
+    o.work_tangential = 0.5 * dt * (Vec3(h[3], h[4], h[5]) + ft).dot(v_rel);
+    o.counts_work = true;
     h[0] = fn.x(), h[1] = fn.y(), h[2] = fn.z();
     h[3] = ft.x(), h[4] = ft.y(), h[5] = ft.z();
   }
@@ -100,83 +113,152 @@ struct ForceKernel {
     }
   }
 
+  /// Whether pair e touches: d = x_j - x_i, and the sum of radii.
+  [[gnu::always_inline]] static bool pair_touches(const ParticleState& p, const PairEntry& e, Vec3& d, double& dist2,
+                                                  double& rsum) {
+    const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
+    d = p.x[j] - p.x[i];
+    rsum = p.radius[i] + p.radius[j];
+    dist2 = d.squaredNorm();
+    return dist2 < rsum * rsum;
+  }
+
+  /// A pair that separated this step: the last half of the old force's work still counts.
+  static ContactOutcome pair_opened(const ParticleState& p, const PairEntry& e, const Vec3& d, double* h,
+                                    const ContactContext& ctx) {
+    const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
+    ContactOutcome o;
+    const Vec3 n = d.normalized();
+    const Vec3 v_rel = p.v[i] - p.v[j] + (p.radius[i] * p.omega[i] + p.radius[j] * p.omega[j]).cross(n);
+    apply_work(h, Vec3::Zero(), Vec3::Zero(), v_rel, ctx.dt, o);
+    return o;
+  }
+
+  /// A touching pair: both laws, the force on i, the torques on both, the work.
+  [[gnu::always_inline]] static ContactOutcome pair_contact(const ParticleState& p, const PairEntry& e, const Vec3& d,
+                                                            double dist2, double rsum, double* h,
+                                                            const ContactContext& ctx, ContactWatch& watch) {
+    const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
+    const double dt = ctx.dt;
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d * (1.0 / dist);
+    ContactInput c;
+    c.overlap = rsum - dist;
+    const double arm_i = p.radius[i] - 0.5 * c.overlap, arm_j = p.radius[j] - 0.5 * c.overlap;
+    const Vec3 v_rel = p.v[i] - p.v[j] + (arm_i * p.omega[i] + arm_j * p.omega[j]).cross(n);
+    c.overlap_rate = v_rel.dot(n);
+    c.normal = n;
+    c.slip = v_rel - c.overlap_rate * n;
+    c.radius = p.radius[i] * p.radius[j] / rsum;
+    c.mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+    if constexpr (Tangential::kNeedsSlipMass)
+      c.slip_mass =
+          1.0 / (p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] + arm_j * arm_j * p.inv_inertia[j]);
+    c.dt = dt;
+    c.contact_radius = std::sqrt(c.radius * c.overlap);
+    const MaterialPair& mp = (*ctx.pp_table)[static_cast<size_t>(p.material[i] * ctx.material_count + p.material[j])];
+    const ContactForce f = evaluate_laws(c, mp, h);
+    ContactOutcome o;
+    o.touching = true;
+    o.force = f.normal + f.tangential;
+    const Vec3 moment = n.cross(f.tangential);
+    o.torque_i = arm_i * moment;
+    o.torque_j = arm_j * moment;
+    apply_work(h, f.normal, f.tangential, v_rel, dt, o);
+    watch_overlap(c.overlap, std::min(p.radius[i], p.radius[j]), e.i, e.j, -1, ctx, watch);
+    return o;
+  }
+
+  /// The serial pass: every pair in list order, applied at once.
   [[gnu::flatten]] static void pairs(ParticleState& p, std::vector<PairEntry>& list, ContactStore& store,
                                      const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
-    const std::vector<MaterialPair>& table = *ctx.pp_table;
-    const double dt = ctx.dt;
     for (PairEntry& e : list) {
-      const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
-      const Vec3 d = p.x[j] - p.x[i];
-      const double rsum = p.radius[i] + p.radius[j];
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= rsum * rsum) {
-        if (e.slot >= 0) {  // separated this step: the last half of the old force's work still counts
-          double* h = store.slot(e.slot);
-          const Vec3 n = d.normalized();
-          const Vec3 v_rel = p.v[i] - p.v[j] + (p.radius[i] * p.omega[i] + p.radius[j] * p.omega[j]).cross(n);
-          apply_work(h, Vec3::Zero(), Vec3::Zero(), v_rel, dt, work.pp_normal, work.pp_tangential);
+      Vec3 d;
+      double dist2, rsum;
+      if (!pair_touches(p, e, d, dist2, rsum)) {
+        if (e.slot >= 0) {
+          const ContactOutcome o = pair_opened(p, e, d, store.slot(e.slot), ctx);
+          work.pp_normal -= o.work_normal;
+          work.pp_tangential -= o.work_tangential;
           store.release(e.slot);
           e.slot = -1;
         }
         continue;
       }
       if (e.slot < 0) e.slot = store.allocate();
-      double* h = store.slot(e.slot);
-      const double dist = std::sqrt(dist2);
-      const Vec3 n = d * (1.0 / dist);
-      ContactInput c;
-      c.overlap = rsum - dist;
-      const double arm_i = p.radius[i] - 0.5 * c.overlap, arm_j = p.radius[j] - 0.5 * c.overlap;
-      const Vec3 v_rel = p.v[i] - p.v[j] + (arm_i * p.omega[i] + arm_j * p.omega[j]).cross(n);
-      c.overlap_rate = v_rel.dot(n);
-      c.normal = n;
-      c.slip = v_rel - c.overlap_rate * n;
-      c.radius = p.radius[i] * p.radius[j] / rsum;
-      c.mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      if constexpr (Tangential::kNeedsSlipMass)
-        c.slip_mass =
-            1.0 / (p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] + arm_j * arm_j * p.inv_inertia[j]);
-      c.dt = dt;
-      c.contact_radius = std::sqrt(c.radius * c.overlap);
-      const MaterialPair& mp = table[static_cast<size_t>(p.material[i] * ctx.material_count + p.material[j])];
-      const ContactForce f = evaluate_laws(c, mp, h);
-      p.force[i] += f.normal + f.tangential;
-      p.force[j] -= f.normal + f.tangential;
-      const Vec3 moment = n.cross(f.tangential);
-      p.torque[i] += arm_i * moment;
-      p.torque[j] += arm_j * moment;
-      apply_work(h, f.normal, f.tangential, v_rel, dt, work.pp_normal, work.pp_tangential);
-      watch_overlap(c.overlap, std::min(p.radius[i], p.radius[j]), e.i, e.j, -1, ctx, watch);
+      const ContactOutcome o = pair_contact(p, e, d, dist2, rsum, store.slot(e.slot), ctx, watch);
+      const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
+      p.force[i] += o.force;
+      p.force[j] -= o.force;
+      p.torque[i] += o.torque_i;
+      p.torque[j] += o.torque_j;
+      work.pp_normal -= o.work_normal;
+      work.pp_tangential -= o.work_tangential;
     }
   }
 
+  /// The geometry of wall entries [first, last), all of one particle, facet duplicates dropped.
+  static void wall_geometry(const ParticleState& p, const std::vector<WallEntry>& list, size_t first, size_t last,
+                            const ContactContext& ctx, std::vector<WallContact>& geometry) {
+    geometry.resize(last - first);
+    for (size_t q = first; q < last; ++q) geometry[q - first] = entry_geometry(p, list[q], ctx);
+    const size_t i = static_cast<size_t>(list[first].i);
+    if (ctx.has_facets) drop_facet_duplicates(p.x[i], p.radius[i], geometry);
+  }
+
+  /// The end of the run of entries of list[first]'s particle (a particle's entries are contiguous).
+  static size_t particle_end(const std::vector<WallEntry>& list, size_t first) {
+    size_t last = first;
+    while (last < list.size() && list[last].i == list[first].i) ++last;
+    return last;
+  }
+
+  /// Where wall entry e's particle meets its wall (facet duplicates aside).
+  [[gnu::always_inline]] static WallContact entry_geometry(const ParticleState& p, const WallEntry& e,
+                                                           const ContactContext& ctx) {
+    const size_t i = static_cast<size_t>(e.i);
+    const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(e.wall)];
+    return wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]);
+  }
+
+  /// The serial pass: every wall entry in list order, applied at once.
   [[gnu::flatten]] static void walls(ParticleState& p, std::vector<WallEntry>& list, ContactStore& store,
                                      const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
     if (!ctx.has_facets) {  // boxes and cylinders: every contact stands on its own
-      for (WallEntry& e : list) {
-        const size_t i = static_cast<size_t>(e.i);
-        const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(e.wall)];
-        contact_wall(p, e, wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]),
-                     store, ctx, work, watch);
-      }
+      for (WallEntry& e : list) serial_wall(p, e, entry_geometry(p, e, ctx), store, ctx, work, watch);
       return;
     }
     std::vector<WallContact>& geometry = wall_geometry_buffer();
     for (size_t first = 0; first < list.size();) {
-      // The entries of one particle are contiguous: find its geometry, then drop facet duplicates.
-      size_t last = first;
-      while (last < list.size() && list[last].i == list[first].i) ++last;
-      geometry.resize(last - first);
-      const size_t i = static_cast<size_t>(list[first].i);
-      for (size_t q = first; q < last; ++q) {
-        const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(list[q].wall)];
-        geometry[q - first] =
-            wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]);
-      }
-      drop_facet_duplicates(p.x[i], p.radius[i], geometry);
-      for (size_t q = first; q < last; ++q) contact_wall(p, list[q], geometry[q - first], store, ctx, work, watch);
+      const size_t last = particle_end(list, first);
+      wall_geometry(p, list, first, last, ctx, geometry);
+      for (size_t q = first; q < last; ++q) serial_wall(p, list[q], geometry[q - first], store, ctx, work, watch);
       first = last;
     }
+  }
+
+  [[gnu::always_inline]] static void serial_wall(ParticleState& p, WallEntry& e, const WallContact& g,
+                                                 ContactStore& store, const ContactContext& ctx, ContactWork& work,
+                                                 ContactWatch& watch) {
+    watch_escape(g, e, ctx, watch);
+    if (g.overlap <= 0.0) {
+      if (e.slot >= 0) {
+        const ContactOutcome o = wall_opened(p, e, g, store.slot(e.slot), ctx);
+        work.pw_normal -= o.work_normal;
+        work.pw_tangential -= o.work_tangential;
+        store.release(e.slot);
+        e.slot = -1;
+      }
+      return;
+    }
+    if (e.slot < 0) e.slot = store.allocate();
+    const ContactOutcome o = wall_force(p, e, g, store.slot(e.slot), ctx, watch);
+    const size_t i = static_cast<size_t>(e.i);
+    p.force[i] += o.force;
+    p.torque[i] += o.torque_i;
+    (*ctx.cavity_force)[static_cast<size_t>((*ctx.walls)[static_cast<size_t>(e.wall)].cavity)] -= o.force;
+    work.pw_normal -= o.work_normal;
+    work.pw_tangential -= o.work_tangential;
   }
 
   /// A sphere touching facets that share an edge or vertex is touched once: a contact whose closest
@@ -208,55 +290,57 @@ struct ForceKernel {
     return buffer;
   }
 
-  [[gnu::always_inline]] static void contact_wall(ParticleState& p, WallEntry& e, const WallContact& g,
-                                                  ContactStore& store, const ContactContext& ctx, ContactWork& work,
+  /// A centre that crossed a flat or cylindrical wall has left its cavity (the first one is kept).
+  [[gnu::always_inline]] static void watch_escape(const WallContact& g, const WallEntry& e, const ContactContext& ctx,
                                                   ContactWatch& watch) {
-    const std::vector<MaterialPair>& table = *ctx.pw_table;
-    const double dt = ctx.dt;
-    {
-      const size_t i = static_cast<size_t>(e.i);
-      const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(e.wall)];
-      const size_t cav = static_cast<size_t>(w.cavity);
-      if (g.depth < 0.0 && w.kind != WallKind::Triangle && watch.escaped < 0) {
-        watch.escaped = e.i;
-        watch.escaped_wall = e.wall;
-      }
-      const Vec3& v_wall = (*ctx.cavity_velocity)[cav];
-      if (g.overlap <= 0.0) {
-        if (e.slot >= 0) {
-          double* h = store.slot(e.slot);
-          const Vec3 v_rel = p.v[i] - v_wall + p.radius[i] * p.omega[i].cross(g.normal);
-          apply_work(h, Vec3::Zero(), Vec3::Zero(), v_rel, dt, work.pw_normal, work.pw_tangential);
-          store.release(e.slot);
-          e.slot = -1;
-        }
-        return;
-      }
-      if (e.slot < 0) e.slot = store.allocate();
-      double* h = store.slot(e.slot);
-      const Vec3& n = g.normal;
-      ContactInput c;
-      c.overlap = g.overlap;
-      const double arm = p.radius[i] - c.overlap;  // a rigid wall does not deform: the particle takes it all
-      const Vec3 v_rel = p.v[i] - v_wall + arm * p.omega[i].cross(n);
-      c.overlap_rate = v_rel.dot(n);
-      c.normal = n;
-      c.slip = v_rel - c.overlap_rate * n;
-      // Concave curvature enlarges the effective radius: R* = R Rc / (Rc - R).
-      c.radius = g.curvature_radius > 0.0 ? p.radius[i] * g.curvature_radius / (g.curvature_radius - p.radius[i])
-                                          : p.radius[i];
-      c.mass = p.mass[i];
-      if constexpr (Tangential::kNeedsSlipMass) c.slip_mass = 1.0 / (p.inv_mass[i] + arm * arm * p.inv_inertia[i]);
-      c.dt = dt;
-      c.contact_radius = std::sqrt(c.radius * c.overlap);
-      const MaterialPair& mp = table[static_cast<size_t>(p.material[i] * ctx.material_count + w.material)];
-      const ContactForce f = evaluate_laws(c, mp, h);
-      p.force[i] += f.normal + f.tangential;
-      p.torque[i] += arm * n.cross(f.tangential);
-      (*ctx.cavity_force)[cav] -= f.normal + f.tangential;
-      apply_work(h, f.normal, f.tangential, v_rel, dt, work.pw_normal, work.pw_tangential);
-      watch_overlap(c.overlap, p.radius[i], e.i, -1, e.wall, ctx, watch);
+    if (g.depth < 0.0 && (*ctx.walls)[static_cast<size_t>(e.wall)].kind != WallKind::Triangle && watch.escaped < 0) {
+      watch.escaped = e.i;
+      watch.escaped_wall = e.wall;
     }
+  }
+
+  /// A wall contact that opened this step: the last half of the old force's work still counts.
+  static ContactOutcome wall_opened(const ParticleState& p, const WallEntry& e, const WallContact& g, double* h,
+                                    const ContactContext& ctx) {
+    const size_t i = static_cast<size_t>(e.i);
+    const Vec3& v_wall = (*ctx.cavity_velocity)[static_cast<size_t>((*ctx.walls)[static_cast<size_t>(e.wall)].cavity)];
+    ContactOutcome o;
+    const Vec3 v_rel = p.v[i] - v_wall + p.radius[i] * p.omega[i].cross(g.normal);
+    apply_work(h, Vec3::Zero(), Vec3::Zero(), v_rel, ctx.dt, o);
+    return o;
+  }
+
+  /// A touching wall contact: both laws, the force and torque on the particle, the work.
+  [[gnu::always_inline]] static ContactOutcome wall_force(const ParticleState& p, const WallEntry& e,
+                                                          const WallContact& g, double* h, const ContactContext& ctx,
+                                                          ContactWatch& watch) {
+    const size_t i = static_cast<size_t>(e.i);
+    const WallPrimitive& w = (*ctx.walls)[static_cast<size_t>(e.wall)];
+    const Vec3& v_wall = (*ctx.cavity_velocity)[static_cast<size_t>(w.cavity)];
+    const Vec3& n = g.normal;
+    ContactInput c;
+    c.overlap = g.overlap;
+    const double arm = p.radius[i] - c.overlap;  // a rigid wall does not deform: the particle takes it all
+    const Vec3 v_rel = p.v[i] - v_wall + arm * p.omega[i].cross(n);
+    c.overlap_rate = v_rel.dot(n);
+    c.normal = n;
+    c.slip = v_rel - c.overlap_rate * n;
+    // Concave curvature enlarges the effective radius: R* = R Rc / (Rc - R).
+    c.radius =
+        g.curvature_radius > 0.0 ? p.radius[i] * g.curvature_radius / (g.curvature_radius - p.radius[i]) : p.radius[i];
+    c.mass = p.mass[i];
+    if constexpr (Tangential::kNeedsSlipMass) c.slip_mass = 1.0 / (p.inv_mass[i] + arm * arm * p.inv_inertia[i]);
+    c.dt = ctx.dt;
+    c.contact_radius = std::sqrt(c.radius * c.overlap);
+    const MaterialPair& mp = (*ctx.pw_table)[static_cast<size_t>(p.material[i] * ctx.material_count + w.material)];
+    const ContactForce f = evaluate_laws(c, mp, h);
+    ContactOutcome o;
+    o.touching = true;
+    o.force = f.normal + f.tangential;
+    o.torque_i = arm * n.cross(f.tangential);
+    apply_work(h, f.normal, f.tangential, v_rel, ctx.dt, o);
+    watch_overlap(c.overlap, p.radius[i], e.i, -1, e.wall, ctx, watch);
+    return o;
   }
 };
 

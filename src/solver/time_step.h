@@ -14,8 +14,8 @@ struct TimeStepChoice {
   double contact_time = 0.0;   ///< the normal law's contact time at `impact_speed` (0: no particles)
   double impact_speed = 0.0;
   bool speed_estimated = false;  ///< VMAX was 0 and the speed was estimated
-  std::string governs;           ///< "DTINIT", "Rayleigh time", "contact time", "structure" or "viscous friction"
-  std::string explanation;       ///< one line for the log
+  std::string governs;  ///< "DTINIT", "Rayleigh time", "contact time", "structure", "viscous friction" or "end time"
+  std::string explanation;  ///< one line for the log
 };
 
 /// Fractions of the characteristic times a step may take (docs/theory.md).

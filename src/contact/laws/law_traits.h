@@ -1,5 +1,5 @@
 #pragma once
-// What every contact law declares, so that the registry (law_registry.h) can list it in one row.
+// What every contact law declares, so that the registry (registered_laws.h, contact_laws.h) can list it in one row.
 //
 // A normal law is a struct with
 //   kModel                     NMODEL of *CONTACT_PARTICLE that selects it

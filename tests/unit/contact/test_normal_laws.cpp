@@ -1,4 +1,5 @@
-// Unit tests of the normal laws (contact/laws/normal_laws.h) against their formulas, and of the
+// Unit tests of the normal laws (contact/laws/hertz.h, hertz_restitution.h, lee_radok.h,
+// linear_spring.h) against their formulas, and of the
 // Lee-Radok recursion against a directly evaluated hereditary integral (paper eq. 3).
 #include <catch2/catch.hpp>
 #include <cmath>
