@@ -113,6 +113,14 @@ struct ForceKernel {
     }
   }
 
+  /// A contact that opened: its last work goes to the ledger and its history slot back to the store.
+  static void close(const ContactOutcome& o, int& slot, ContactStore& store, double& normal, double& tangential) {
+    normal -= o.work_normal;
+    tangential -= o.work_tangential;
+    store.release(slot);
+    slot = -1;
+  }
+
   /// Whether pair e touches: d = x_j - x_i, and the sum of radii.
   [[gnu::always_inline]] static bool pair_touches(const ParticleState& p, const PairEntry& e, Vec3& d, double& dist2,
                                                   double& rsum) {
@@ -176,13 +184,8 @@ struct ForceKernel {
       Vec3 d;
       double dist2, rsum;
       if (!pair_touches(p, e, d, dist2, rsum)) {
-        if (e.slot >= 0) {
-          const ContactOutcome o = pair_opened(p, e, d, store.slot(e.slot), ctx);
-          work.pp_normal -= o.work_normal;
-          work.pp_tangential -= o.work_tangential;
-          store.release(e.slot);
-          e.slot = -1;
-        }
+        if (e.slot >= 0)
+          close(pair_opened(p, e, d, store.slot(e.slot), ctx), e.slot, store, work.pp_normal, work.pp_tangential);
         continue;
       }
       if (e.slot < 0) e.slot = store.allocate();
@@ -242,13 +245,8 @@ struct ForceKernel {
                                                  ContactWatch& watch) {
     watch_escape(g, e, ctx, watch);
     if (g.overlap <= 0.0) {
-      if (e.slot >= 0) {
-        const ContactOutcome o = wall_opened(p, e, g, store.slot(e.slot), ctx);
-        work.pw_normal -= o.work_normal;
-        work.pw_tangential -= o.work_tangential;
-        store.release(e.slot);
-        e.slot = -1;
-      }
+      if (e.slot >= 0)
+        close(wall_opened(p, e, g, store.slot(e.slot), ctx), e.slot, store, work.pw_normal, work.pw_tangential);
       return;
     }
     if (e.slot < 0) e.slot = store.allocate();
