@@ -8,6 +8,7 @@
 #include <map>
 #include <thread>
 
+#include "contact/contact_laws.h"
 #include "core/error.h"
 #include "core/text.h"
 #include "deck/deck_reader.h"
@@ -67,10 +68,14 @@ BatchRowFacts facts_of(const Model& model) {
   return facts;
 }
 
+/// The deck with a row's values, its contact laws validated as a run would (NMODEL, TMODEL and
+/// what each law needs are checked by the registry, not the reader).
 Model read_with(const std::string& deck, std::vector<std::pair<std::string, std::string>> overrides) {
   DeckOptions options;
   options.overrides = std::move(overrides);
-  return read_deck(deck, options);
+  Model model = read_deck(deck, options);
+  select_contact_laws(model);
+  return model;
 }
 
 // The deck rejected row `row`'s values: find the column to blame (the first whose value alone

@@ -281,3 +281,14 @@ TEST_CASE("batch: a structure held by a prescribed motion until DEATH is a free 
   CHECK(s.at(2, "zeta") == "");
   CHECK_THAT(s.at(2, "ringdown"), Catch::Contains("*BOUNDARY_PRESCRIBED_MOTION_NODE"));
 }
+
+TEST_CASE("batch: a row that asks for a contact law pdamp does not have is refused up front", "[app][batch]") {
+  TempDir dir;
+  const std::string deck = (fs::path(PDAMP_SOURCE_DIR) / "input_decks/paper/figure3_settling.k").string();
+  const std::string table = dir.write("t.csv", "name,TMODEL,T_END\nok,1,0.001\nbad,7,0.001\n");
+  const auto r = run_pdamp("batch " + deck + " --table " + table + " -o " + (dir.path() / "out").string(), dir.path());
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Contains("t.csv:3: column 2 (TMODEL)"));
+  CHECK_THAT(r.err, Catch::Contains("TMODEL 7 is not a tangential contact law"));
+  CHECK_FALSE(fs::exists(dir.path() / "out"));
+}
