@@ -60,6 +60,8 @@ in, lbf-s^2/in, s
 *PARAMETER
 $ seconds held at each frequency (ours; see above)
 R DWELL   , 1.0
+$ stiffness scaling of the contacts (SFS of *CONTACT_PARTICLE; 1 = the materials' moduli)
+R SFS     , 1.0
 $ spheres (paper): diameter [in], count; placement seed (ours)
 R DIAM    , 0.0625
 I N_PART  , 64
@@ -108,6 +110,6 @@ $ three of the spheres are written to history.csv too (node 1 by include/sweep.k
 $#     id1       id2       id3
        101       132       164
 *CONTACT_PARTICLE
-$#    fric     fricw    tmodel      gamt    nmodel       cor
-    &MU_ON    &MU_ON   &TMODEL       0.0         2      &COR
+$#    fric     fricw    tmodel      gamt    nmodel       cor        kn       sfs
+    &MU_ON    &MU_ON   &TMODEL       0.0         2      &COR                &SFS
 *END

@@ -28,6 +28,8 @@ $ ------------------------------------------------------------------------------
 cm, g, s
 *PARAMETER
 I CONFIG  , 7
+$ stiffness scaling of the contacts (SFS of *CONTACT_PARTICLE; 1 = the materials' moduli)
+R SFS     , 1.0
 R U0      , 0.05
 R T_END   , 2.0
 R T_SETTLE, 0.0
@@ -54,8 +56,8 @@ $#     pid     secid       mid
 $#     pid     cavid         n    radius      seed
          1         1   &N_PART   &RADIUS      2000
 *CONTACT_PARTICLE
-$#    fric     fricw    tmodel
-       0.3       0.3         1
+$#    fric     fricw    tmodel      gamt    nmodel       cor        kn       sfs
+       0.3       0.3         1                                              &SFS
 *LOAD_BODY_GRAVITY
 $#      gx        gy        gz
        0.0       0.0    -981.0

@@ -56,6 +56,13 @@ MaterialPair combine_materials(const Material& a, const Material& b, double fric
   p.e_star = p.e0_star;
   const double shear = sa.shear_compliance + sb.shear_compliance;
   p.g_star = shear > 0.0 ? 1.0 / shear : kInfinite;
+  // Stiffness scaling (SFS): every modulus by one factor, so their ratios, the relaxation time and
+  // the restitution stay; the contacts get softer and last longer.
+  const double scale = contact.stiffness_scale;
+  p.e0_star *= scale;
+  p.einf_star *= scale;
+  p.e_star *= scale;
+  p.g_star *= scale;
   p.friction = friction;
   // Effective relaxation time: exact when one side is elastic (or rigid) or both sides are the same
   // material; for two different viscoelastic materials a weighted mean (docs/theory.md).

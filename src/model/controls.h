@@ -36,6 +36,8 @@ struct ContactSettings {
   double restitution = 1.0;       // COR for NMODEL 2
   bool restitution_given = false;
   double normal_stiffness = 0.0;  // KN for NMODEL 3, force/length
+  double stiffness_scale = 1.0;   // SFS: factor on the contact moduli (and KN), as LS-DYNA's SFS scales a contact's
+                                  // penalty stiffness: softer contacts, longer contact times, larger steps
   bool given = false;
   SourceLocation where;
   // Card 2: friction against temperature (curve ids, 0 = none), evaluated at *CONTROL_TEMPERATURE.

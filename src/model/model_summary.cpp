@@ -178,6 +178,8 @@ void write_contact(const Model& m, const UnitText& u, const std::string& laws, s
         << (c.friction_curve ? " [curve " + std::to_string(c.friction_curve) + "]" : std::string())
         << ", FRICW = " << u.plain(c.card_wall_friction)
         << (c.wall_friction_curve ? " [curve " + std::to_string(c.wall_friction_curve) + "]" : std::string()) << ")";
+  if (c.stiffness_scale != 1.0)
+    out << "; stiffness scaling SFS = " << u.plain(c.stiffness_scale) << " (contact moduli and Rayleigh time)";
   out << "\n" << laws;
 }
 

@@ -96,7 +96,9 @@ TimeScales time_scales(const Model& m, double impact_speed) {
   const MaterialTable table = build_material_table(m, laws, 1.0);
   for (const ParticleSphere& p : m.particles) {  // generated ones included
     const Material& mat = m.part_material(p.part);
-    t.rayleigh = std::min(t.rayleigh, rayleigh_time(p.radius, mat.density, mat.youngs_modulus, mat.poisson_ratio));
+    // A softened contact (SFS) stands for a softer sphere: its Rayleigh time grows alike.
+    const double youngs = mat.youngs_modulus * m.contact.stiffness_scale;
+    t.rayleigh = std::min(t.rayleigh, rayleigh_time(p.radius, mat.density, youngs, mat.poisson_ratio));
     if (impact_speed <= 0.0) continue;
     const double mass = sphere_mass(mat.density, p.radius);
     const int a = table.index_of(mat.id);

@@ -96,3 +96,27 @@ TEST_CASE("Hertz impact: sphere on a rigid flat wall matches the closed form", "
   const double m = pdamp::sphere_mass(kRho, kR);
   check_against_hertz(r, m, kR, kE / (1.0 - kNu * kNu), v);  // the rigid wall: E* = E / (1 - nu^2)
 }
+
+TEST_CASE("Hertz impact with stiffness scaling SFS: the closed form of the scaled modulus, and a longer step",
+          "[verification][hertz]") {
+  const double v = 0.5;
+  for (double sfs : {0.1, 0.01}) {
+    INFO("SFS " << sfs);
+    const std::string deck = box_deck(
+        "*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n"
+        "*CONTROL_PARTICLE\n0.5\n*CONTACT_PARTICLE\n0.0, 0.0, 1, 0.0, 1, 1.0, 0.0, " +
+        std::to_string(sfs) + "\n*CONTROL_TERMINATION\n1.0\n");
+    DeckRun run(deck);
+    const ImpactResult r = measure(
+        run, [&] { return kR - (run.x(2).z() + 0.1); }, [&] { return run.force(2).norm(); },
+        [&] { return run.v(2).norm(); });
+    const double m = pdamp::sphere_mass(kRho, kR);
+    check_against_hertz(r, m, kR, sfs * kE / (1.0 - kNu * kNu), v);
+    // Contact time and step both grow as SFS^(-2/5) (the Rayleigh time, softened alike, as SFS^(-1/2)).
+    DeckRun unscaled(
+        box_deck("*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n*CONTROL_PARTICLE\n0.5\n"
+                 "*CONTROL_TERMINATION\n1.0\n"));
+    CHECK(run.step.contact_time / unscaled.step.contact_time == Approx(std::pow(sfs, -0.4)).epsilon(1e-12));
+    CHECK(run.step.rayleigh_time / unscaled.step.rayleigh_time == Approx(std::pow(sfs, -0.5)).epsilon(1e-12));
+  }
+}

@@ -80,7 +80,9 @@ KeywordSpec contact_particle_keyword() {
                     "1 from the material (Hertz or Lee-Radok), 2 Hertz with restitution damping, "
                     "3 linear spring KN"),
        optional_real("COR", 1.0, "1", Bounds{0.0, 1.0, true, false}, "coefficient of restitution for NMODEL 2"),
-       optional_real("KN", 0.0, "force/length", non_negative(), "normal stiffness for NMODEL 3")}}};
+       optional_real("KN", 0.0, "force/length", non_negative(), "normal stiffness for NMODEL 3"),
+       optional_real("SFS", 1.0, "1", positive(),
+                     "stiffness scaling: factor on the contact moduli E* and G* (and KN)")}}};
   // Card 2 (like LS-DYNA's THERMAL_FRICTION card of a contact): friction against temperature.
   CardSpec thermal{
       {optional_int("LCFRIC", 0, non_negative(), "curve of FRIC against temperature (*CONTROL_TEMPERATURE); 0: FRIC"),
@@ -104,6 +106,7 @@ KeywordSpec contact_particle_keyword() {
     s.restitution = c.real("COR");
     s.restitution_given = c.given("COR");
     s.normal_stiffness = c.real("KN");
+    s.stiffness_scale = c.real("SFS");
     s.given = true;
     s.where = c.where();
   };
