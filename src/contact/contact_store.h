@@ -48,19 +48,6 @@ class ContactStore {
     --active_;
     free_.push_back(slot);
   }
-  /// Renumbers the active slots 0, 1, ... in the order of `slots` (every active slot once), moving
-  /// their histories along; the free list empties.
-  void compact(const std::vector<int*>& slots) {
-    std::vector<double> packed(slots.size() * static_cast<size_t>(stride_));
-    for (size_t k = 0; k < slots.size(); ++k) {
-      const double* from = slot(*slots[k]);
-      std::copy(from, from + stride_, packed.begin() + static_cast<std::ptrdiff_t>(k) * stride_);
-      *slots[k] = static_cast<int>(k);
-    }
-    data_.swap(packed);
-    free_.clear();
-    active_ = slots.size();
-  }
   /// Restart support (solver/solver_state.h, contact/restart_state.cpp): the whole store, and back.
   void save_state(ContactStoreState& s) const;
   void restore_state(const ContactStoreState& s);

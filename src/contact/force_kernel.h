@@ -27,7 +27,6 @@ struct HistorySlot {
   static constexpr int kTangentialEnergy = 7;  ///< elastic energy the tangential law holds
   static constexpr int kCount = 8;             ///< the laws' history starts here
 };
-constexpr int kWorkSlots = HistorySlot::kCount;
 
 /// Names of the kernel's slots, in order.
 inline std::vector<std::string> kernel_slot_names() {
@@ -63,28 +62,26 @@ struct ContactContext {
 };
 
 /// What one contact does to its particles in a step: the force on i (j takes -force), the torques,
-/// and the work it absorbed. The pass applies it at once; a pass that computed the outcomes apart
-/// (on threads) and applied them per particle in list order would give the same bits.
+/// and the work it absorbed; the pass applies it.
 struct ContactOutcome {
   Vec3 force = Vec3::Zero();
   Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
   double work_normal = 0.0, work_tangential = 0.0;  ///< subtracted from the ledger's totals
-  bool touching = false;                            ///< force and torques apply
-  bool counts_work = false;                         ///< touching, or opened this step (the old force's last half step)
 };
 
 template <class Normal, class Tangential>
 struct ForceKernel {
-  static constexpr int kStride = kWorkSlots + Normal::kHistory + Tangential::kHistory;
+  static constexpr int kStride = HistorySlot::kCount + Normal::kHistory + Tangential::kHistory;
 
   /// The work of the contact's force over the step (trapezoidal, as velocity Verlet moves), into
   /// `o`; the step's forces become the history's last forces.
   static void apply_work(double* h, const Vec3& fn, const Vec3& ft, const Vec3& v_rel, double dt, ContactOutcome& o) {
-    o.work_normal = 0.5 * dt * (Vec3(h[0], h[1], h[2]) + fn).dot(v_rel);
-    o.work_tangential = 0.5 * dt * (Vec3(h[3], h[4], h[5]) + ft).dot(v_rel);
-    o.counts_work = true;
-    h[0] = fn.x(), h[1] = fn.y(), h[2] = fn.z();
-    h[3] = ft.x(), h[4] = ft.y(), h[5] = ft.z();
+    double* last_fn = h + HistorySlot::kNormalForce;
+    double* last_ft = h + HistorySlot::kTangentialForce;
+    o.work_normal = 0.5 * dt * (Vec3(last_fn[0], last_fn[1], last_fn[2]) + fn).dot(v_rel);
+    o.work_tangential = 0.5 * dt * (Vec3(last_ft[0], last_ft[1], last_ft[2]) + ft).dot(v_rel);
+    last_fn[0] = fn.x(), last_fn[1] = fn.y(), last_fn[2] = fn.z();
+    last_ft[0] = ft.x(), last_ft[1] = ft.y(), last_ft[2] = ft.z();
   }
 
   /// Both laws on one contact: the normal force on i (-F_n n) and the tangential one, with the
@@ -94,8 +91,8 @@ struct ForceKernel {
   };
   [[gnu::always_inline]] static ContactForce evaluate_laws(ContactInput& c, const MaterialPair& mp, double* h) {
     double stored_n = 0.0, stored_t = 0.0;
-    const double fn = Normal::force(c, mp, h + kWorkSlots, stored_n);
-    const Vec3 ft = Tangential::force(c, mp, fn, h + kWorkSlots + Normal::kHistory, stored_t);
+    const double fn = Normal::force(c, mp, h + HistorySlot::kCount, stored_n);
+    const Vec3 ft = Tangential::force(c, mp, fn, h + HistorySlot::kCount + Normal::kHistory, stored_t);
     h[HistorySlot::kNormalEnergy] = stored_n;
     h[HistorySlot::kTangentialEnergy] = stored_t;
     return {-fn * c.normal, ft};
@@ -167,7 +164,6 @@ struct ForceKernel {
     const MaterialPair& mp = (*ctx.pp_table)[static_cast<size_t>(p.material[i] * ctx.material_count + p.material[j])];
     const ContactForce f = evaluate_laws(c, mp, h);
     ContactOutcome o;
-    o.touching = true;
     o.force = f.normal + f.tangential;
     const Vec3 moment = n.cross(f.tangential);
     o.torque_i = arm_i * moment;
@@ -206,7 +202,7 @@ struct ForceKernel {
     geometry.resize(last - first);
     for (size_t q = first; q < last; ++q) geometry[q - first] = entry_geometry(p, list[q], ctx);
     const size_t i = static_cast<size_t>(list[first].i);
-    if (ctx.has_facets) drop_facet_duplicates(p.x[i], p.radius[i], geometry);
+    drop_facet_duplicates(p.x[i], p.radius[i], geometry);
   }
 
   /// The end of the run of entries of list[first]'s particle (a particle's entries are contiguous).
@@ -333,7 +329,6 @@ struct ForceKernel {
     const MaterialPair& mp = (*ctx.pw_table)[static_cast<size_t>(p.material[i] * ctx.material_count + w.material)];
     const ContactForce f = evaluate_laws(c, mp, h);
     ContactOutcome o;
-    o.touching = true;
     o.force = f.normal + f.tangential;
     o.torque_i = arm * n.cross(f.tangential);
     apply_work(h, f.normal, f.tangential, v_rel, ctx.dt, o);

@@ -53,7 +53,6 @@ MaterialPair combine_materials(const Material& a, const Material& b, double fric
   MaterialPair p;
   p.e0_star = series(sa.instantaneous, sb.instantaneous);
   p.einf_star = series(sa.long_term, sb.long_term);
-  p.e_star = p.e0_star;
   const double shear = sa.shear_compliance + sb.shear_compliance;
   p.g_star = shear > 0.0 ? 1.0 / shear : kInfinite;
   // Stiffness scaling (SFS): every modulus by one factor, so their ratios, the relaxation time and
@@ -61,7 +60,7 @@ MaterialPair combine_materials(const Material& a, const Material& b, double fric
   const double scale = contact.stiffness_scale;
   p.e0_star *= scale;
   p.einf_star *= scale;
-  p.e_star *= scale;
+  p.e_star = p.e0_star;
   p.g_star *= scale;
   p.friction = friction;
   // Effective relaxation time: exact when one side is elastic (or rigid) or both sides are the same

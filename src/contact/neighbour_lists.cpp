@@ -134,14 +134,6 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
   for (const auto& [key, slot] : carried) orphans.push_back(slot);
   std::sort(orphans.begin(), orphans.end());
   for (int slot : orphans) store.release(slot);
-  // The histories in list order: the passes then walk the store front to back, and threads that
-  // take neighbouring ranges of the list write to separate parts of it.
-  std::vector<int*> slots;
-  for (PairEntry& e : pairs)
-    if (e.slot >= 0) slots.push_back(&e.slot);
-  for (WallEntry& e : walls)
-    if (e.slot >= 0) slots.push_back(&e.slot);
-  store.compact(slots);
 
   for (size_t k = 0; k < n; ++k) p.x_at_build[k] = p.x[k];
   offset_at_build_ = cavity_offset;
