@@ -28,7 +28,7 @@ pdamp_folder_library(pdamp_core core LINK Eigen3::Eigen)
 pdamp_folder_library(pdamp_model model LINK pdamp_core)
 pdamp_folder_library(pdamp_deck deck LINK pdamp_model)
 pdamp_folder_library(pdamp_state state LINK pdamp_core)
-pdamp_folder_library(pdamp_contact contact LINK pdamp_model pdamp_state)
+pdamp_folder_library(pdamp_contact contact LINK pdamp_model pdamp_state OpenMP::OpenMP_CXX)
 pdamp_folder_library(pdamp_solver solver LINK pdamp_contact)
 # The writers see the run through a read-only view (solver/run_view.h); VTK and HDF5 stay private to them.
 pdamp_folder_library(pdamp_io io LINK pdamp_solver

@@ -106,7 +106,10 @@ $#    fric     fricw
 *LOAD_BODY_GRAVITY
 $#      gx        gy        gz
        0.0       0.0     -9.81
+*PARAMETER
+$ End time (-D T_END=... for a shorter run).
+R T_END, 0.2
 *CONTROL_TERMINATION
 $#  endtim
-       0.2
+    &T_END
 *END

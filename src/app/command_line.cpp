@@ -10,7 +10,8 @@ namespace {
 
 // Options that stand alone (no value follows).
 bool is_flag(const std::string& name) {
-  return name == "--help" || name == "--version" || name == "--log-x" || name == "--log-y" || name == "--points";
+  return name == "--help" || name == "--version" || name == "--log-x" || name == "--log-y" || name == "--points" ||
+         name == "--thread-every-phase";
 }
 
 }  // namespace

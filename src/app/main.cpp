@@ -28,7 +28,11 @@ Usage:
   pdamp run DECK [-o OUTDIR] [-D name=value]... [--threads N] [--restart FILE]
                                         run a deck; outputs in OUTDIR (default: the deck's
                                         name without extension, beside the deck); --restart
-                                        continues from a restart_NNNNNN.h5 of the same deck
+                                        continues from a restart_NNNNNN.h5 of the same deck;
+                                        --threads N (default: OMP_NUM_THREADS, else 1) runs
+                                        the phases big enough to gain on N threads, with the
+                                        same bits out for any N; --thread-every-phase threads
+                                        every phase whatever its size
   pdamp check DECK [-D name=value]...   read and validate a deck, print the model summary
   pdamp render OUTDIR [--every K] [--size WxH] [--movie FILE.mp4] [--fps F]
                                         PNG frames of a run's *DATABASE_VTK output in

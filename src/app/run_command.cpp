@@ -1,5 +1,6 @@
 #include "app/run_command.h"
 
+#include <cstdlib>
 #include <iostream>
 
 #include "app/stop_signals.h"
@@ -7,17 +8,30 @@
 #include "core/text.h"
 
 namespace pdamp {
+namespace {
+
+int thread_count(const std::string& text, const std::string& what) {
+  const auto threads = parse_real(text);
+  if (!threads || *threads < 1 || *threads > 1024 || *threads != static_cast<int>(*threads))
+    throw InputError(what + " " + text + ": expected a whole number from 1 to 1024");
+  return static_cast<int>(*threads);
+}
+
+}  // namespace
 
 int run_command(const CommandLine& cl) {
-  cl.accept_only({"-o", "--threads", "--restart"});
+  cl.accept_only({"-o", "--threads", "--thread-every-phase", "--restart"});
   if (cl.positional.size() != 1) throw InputError("run: give exactly one deck (pdamp run DECK [-o OUTDIR])");
-  if (cl.has_option("--threads")) {
-    const auto threads = parse_real(cl.option("--threads"));
-    if (!threads || *threads < 1 || *threads != static_cast<int>(*threads))
-      throw InputError("--threads " + cl.option("--threads") + ": expected a whole number >= 1");
-  }
   RunRequest request;
+  if (cl.has_option("--threads")) {
+    request.threads = thread_count(cl.option("--threads"), "--threads");
+    request.threads_from = "--threads";
+  } else if (const char* env = std::getenv("OMP_NUM_THREADS"); env != nullptr && *env != '\0') {
+    request.threads = thread_count(env, "OMP_NUM_THREADS");
+    request.threads_from = "OMP_NUM_THREADS";
+  }
   request.deck = cl.positional[0];
+  request.thread_every_phase = cl.has_option("--thread-every-phase");
   request.out_dir = cl.option("-o");
   request.overrides = cl.overrides;
   request.restart = cl.option("--restart");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "app/progress.h"
 #include "app/stop_signals.h"
@@ -69,6 +70,29 @@ std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const st
   return restart;
 }
 
+/// The threads the solver gets: those asked, but no more than the machine's cores unless every
+/// phase is to be threaded as asked (oversubscribed threads wait for the scheduler at each step).
+ThreadPlan thread_plan(const RunRequest& request) {
+  ThreadPlan plan{request.threads, request.thread_every_phase};
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (!plan.every_phase && cores > 0) plan.threads = std::min(plan.threads, cores);
+  return plan;
+}
+
+/// How many threads each phase runs on, and why (explicit_solver.h: each phase by its size).
+std::string threads_account(const RunRequest& request, const ExplicitSolver& solver) {
+  std::string text = std::to_string(request.threads) + " asked (" + request.threads_from + ")";
+  if (solver.threads() < request.threads)
+    text += ", " + std::to_string(solver.threads()) + " used (this machine's cores)";
+  const std::string same = "; the results are the same bits for any thread count";
+  if (solver.threads() == 1) return text + same;
+  if (request.thread_every_phase) return text + "; every phase on all of them (--thread-every-phase)" + same;
+  return text + "; particle loops on " + std::to_string(solver.loop_threads()) + " (threaded from " +
+         std::to_string(kThreadedLoopsFromParticles) + " particles), contact pass on " +
+         std::to_string(solver.contact_threads()) + " at the first list build (threaded from " +
+         std::to_string(kThreadedContactsFromEntries) + " list entries, chosen again at each build)" + same;
+}
+
 /// The log's account of the run before its first step: the model, the laws, the step.
 void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver& solver, const TimeStepChoice& step,
                    bool restarted) {
@@ -84,7 +108,8 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
   for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
   log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
   log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
-  log.line("Neighbour skin: " + format_real(solver.skin()) + "; threads: 1 (the solver runs serially)");
+  log.line("Threads: " + threads_account(request, solver));
+  log.line("Neighbour skin: " + format_real(solver.skin()));
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.
@@ -128,7 +153,7 @@ RunOutcome run_job(const RunRequest& request) {
   options.overrides = request.overrides;
   const Model model = read_deck(request.deck, options);
   const TimeStepChoice step = choose_time_step(model);
-  ExplicitSolver solver(model, step);
+  ExplicitSolver solver(model, step, thread_plan(request));
   const std::string fingerprint = model_fingerprint(model, step.dt);
   const std::unique_ptr<RestartData> restart = restore_restart(request, fingerprint, solver);
 

@@ -23,8 +23,11 @@ struct RunRequest {
   std::string deck;
   std::string out_dir;  ///< empty: the deck's name without extension, beside the deck
   std::vector<std::pair<std::string, std::string>> overrides;  ///< -D name=value
-  std::string restart;   ///< a restart_NNNNNN.h5 to continue from; empty: from the start
-  bool terminal = true;  ///< the progress line on a terminal (off for batch rows)
+  std::string restart;                       ///< a restart_NNNNNN.h5 to continue from; empty: from the start
+  bool terminal = true;                      ///< the progress line on a terminal (off for batch rows)
+  int threads = 1;                           ///< threads asked for (the results are the same bits for any count)
+  std::string threads_from = "the default";  ///< where `threads` came from, for the log
+  bool thread_every_phase = false;           ///< --thread-every-phase
 };
 
 struct RunOutcome {

@@ -1,6 +1,7 @@
 #include "contact/contact_laws.h"
 
 #include "contact/laws/registered_laws.h"
+#include "contact/threaded_kernel.h"
 #include "core/error.h"
 
 namespace pdamp {
@@ -23,6 +24,7 @@ ContactLaws laws_of(const Model& model) {
   laws.tangential = info_of<T>();
   laws.pairs = &Kernel::pairs;
   laws.walls = &Kernel::walls;
+  laws.threaded = &ThreadedKernel<N, T>::pass;
   laws.stride = Kernel::kStride;
   laws.slot_names = kernel_slot_names();
   for (const std::string& n : laws.normal.history_names) laws.slot_names.push_back("normal law: " + n);

@@ -7,6 +7,7 @@
 
 #include "contact/force_kernel.h"
 #include "contact/laws/material_pair.h"
+#include "contact/pass_buffers.h"
 #include "model/model.h"
 
 namespace pdamp {
@@ -15,6 +16,9 @@ using PairPass = void (*)(ParticleState&, std::vector<PairEntry>&, ContactStore&
                           ContactWatch&);
 using WallPass = void (*)(ParticleState&, std::vector<WallEntry>&, ContactStore&, const ContactContext&, ContactWork&,
                           ContactWatch&);
+/// Pairs and walls on several threads, bit for bit the serial passes' results (threaded_kernel.h).
+using ThreadedPass = void (*)(ParticleState&, NeighbourLists&, ContactStore&, const ContactContext&, ContactWork&,
+                              ContactWatch&, PassBuffers&);
 
 /// One registered law, as the run and the manual see it.
 struct LawInfo {
@@ -27,6 +31,7 @@ struct ContactLaws {
   LawInfo normal, tangential;
   PairPass pairs = nullptr;
   WallPass walls = nullptr;
+  ThreadedPass threaded = nullptr;
   int stride = 0;                       ///< history doubles per contact
   std::vector<std::string> slot_names;  ///< one per history double: the kernel's, then the laws'
   std::string description;              ///< "normal, tangential", for the log

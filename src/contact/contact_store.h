@@ -48,6 +48,16 @@ class ContactStore {
     --active_;
     free_.push_back(slot);
   }
+  /// Renumbers the active slots 0, 1, ... in the order given (each active slot once), so that
+  /// contacts listed together sit together in memory; the free list empties.
+  void compact(const std::vector<int>& order) {
+    std::vector<double> packed(order.size() * static_cast<size_t>(stride_));
+    for (size_t k = 0; k < order.size(); ++k)
+      std::copy_n(slot(order[k]), stride_, packed.data() + k * static_cast<size_t>(stride_));
+    data_.swap(packed);
+    free_.clear();
+    active_ = order.size();
+  }
   /// Restart support (solver/solver_state.h, contact/restart_state.cpp): the whole store, and back.
   void save_state(ContactStoreState& s) const;
   void restore_state(const ContactStoreState& s);

@@ -14,6 +14,7 @@
 #include "contact/laws/contact_input.h"
 #include "contact/laws/material_pair.h"
 #include "contact/neighbour_lists.h"
+#include "contact/pass_blocks.h"
 #include "contact/walls.h"
 #include "state/particle_state.h"
 
@@ -173,15 +174,23 @@ struct ForceKernel {
     return o;
   }
 
-  /// The serial pass: every pair in list order, applied at once.
+  /// The serial pass: every pair in list order, applied at once; the work summed by block.
   [[gnu::flatten]] static void pairs(ParticleState& p, std::vector<PairEntry>& list, ContactStore& store,
                                      const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
+    BlockWork block;
+    int block_id = -1;
     for (PairEntry& e : list) {
+      if (block_of(e.i) != block_id) {
+        block.add_to(work.pp_normal, work.pp_tangential);
+        block = BlockWork{};
+        block.used = true;
+        block_id = block_of(e.i);
+      }
       Vec3 d;
       double dist2, rsum;
       if (!pair_touches(p, e, d, dist2, rsum)) {
         if (e.slot >= 0)
-          close(pair_opened(p, e, d, store.slot(e.slot), ctx), e.slot, store, work.pp_normal, work.pp_tangential);
+          close(pair_opened(p, e, d, store.slot(e.slot), ctx), e.slot, store, block.normal, block.tangential);
         continue;
       }
       if (e.slot < 0) e.slot = store.allocate();
@@ -191,9 +200,10 @@ struct ForceKernel {
       p.force[j] -= o.force;
       p.torque[i] += o.torque_i;
       p.torque[j] += o.torque_j;
-      work.pp_normal -= o.work_normal;
-      work.pp_tangential -= o.work_tangential;
+      block.normal -= o.work_normal;
+      block.tangential -= o.work_tangential;
     }
+    block.add_to(work.pp_normal, work.pp_tangential);
   }
 
   /// The geometry of wall entries [first, last), all of one particle, facet duplicates dropped.
@@ -220,29 +230,39 @@ struct ForceKernel {
     return wall_contact(w, p.x[i] - (*ctx.cavity_offset)[static_cast<size_t>(w.cavity)], p.radius[i]);
   }
 
-  /// The serial pass: every wall entry in list order, applied at once.
+  /// The serial pass: every wall entry in list order, applied at once; the work summed by block.
   [[gnu::flatten]] static void walls(ParticleState& p, std::vector<WallEntry>& list, ContactStore& store,
                                      const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
-    if (!ctx.has_facets) {  // boxes and cylinders: every contact stands on its own
-      for (WallEntry& e : list) serial_wall(p, e, entry_geometry(p, e, ctx), store, ctx, work, watch);
-      return;
-    }
+    BlockWork block;
+    int block_id = -1;
     std::vector<WallContact>& geometry = wall_geometry_buffer();
     for (size_t first = 0; first < list.size();) {
       const size_t last = particle_end(list, first);
-      wall_geometry(p, list, first, last, ctx, geometry);
-      for (size_t q = first; q < last; ++q) serial_wall(p, list[q], geometry[q - first], store, ctx, work, watch);
+      if (block_of(list[first].i) != block_id) {
+        block.add_to(work.pw_normal, work.pw_tangential);
+        block = BlockWork{};
+        block.used = true;
+        block_id = block_of(list[first].i);
+      }
+      if (ctx.has_facets) {
+        wall_geometry(p, list, first, last, ctx, geometry);
+        for (size_t q = first; q < last; ++q) serial_wall(p, list[q], geometry[q - first], store, ctx, block, watch);
+      } else {  // boxes and cylinders: every contact stands on its own
+        for (size_t q = first; q < last; ++q)
+          serial_wall(p, list[q], entry_geometry(p, list[q], ctx), store, ctx, block, watch);
+      }
       first = last;
     }
+    block.add_to(work.pw_normal, work.pw_tangential);
   }
 
   [[gnu::always_inline]] static void serial_wall(ParticleState& p, WallEntry& e, const WallContact& g,
-                                                 ContactStore& store, const ContactContext& ctx, ContactWork& work,
+                                                 ContactStore& store, const ContactContext& ctx, BlockWork& block,
                                                  ContactWatch& watch) {
     watch_escape(g, e, ctx, watch);
     if (g.overlap <= 0.0) {
       if (e.slot >= 0)
-        close(wall_opened(p, e, g, store.slot(e.slot), ctx), e.slot, store, work.pw_normal, work.pw_tangential);
+        close(wall_opened(p, e, g, store.slot(e.slot), ctx), e.slot, store, block.normal, block.tangential);
       return;
     }
     if (e.slot < 0) e.slot = store.allocate();
@@ -251,8 +271,8 @@ struct ForceKernel {
     p.force[i] += o.force;
     p.torque[i] += o.torque_i;
     (*ctx.cavity_force)[static_cast<size_t>((*ctx.walls)[static_cast<size_t>(e.wall)].cavity)] -= o.force;
-    work.pw_normal -= o.work_normal;
-    work.pw_tangential -= o.work_tangential;
+    block.normal -= o.work_normal;
+    block.tangential -= o.work_tangential;
   }
 
   /// A sphere touching facets that share an edge or vertex is touched once: a contact whose closest

@@ -134,10 +134,25 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
   for (const auto& [key, slot] : carried) orphans.push_back(slot);
   std::sort(orphans.begin(), orphans.end());
   for (int slot : orphans) store.release(slot);
+  compact_histories(store);
 
   for (size_t k = 0; k < n; ++k) p.x_at_build[k] = p.x[k];
   offset_at_build_ = cavity_offset;
   ++builds_;
+}
+
+void NeighbourLists::compact_histories(ContactStore& store) {
+  std::vector<int> order;
+  for (const PairEntry& e : pairs)
+    if (e.slot >= 0) order.push_back(e.slot);
+  for (const WallEntry& e : walls)
+    if (e.slot >= 0) order.push_back(e.slot);
+  store.compact(order);
+  int next = 0;
+  for (PairEntry& e : pairs)
+    if (e.slot >= 0) e.slot = next++;
+  for (WallEntry& e : walls)
+    if (e.slot >= 0) e.slot = next++;
 }
 
 bool NeighbourLists::needs_rebuild(const std::vector<Vec3>& cavity_offset, double skin, double particle_move) const {

@@ -68,6 +68,9 @@ class NeighbourLists {
   static std::uint64_t wall_key(int node, int wall);
 
  private:
+  /// The histories in list order (a thread's contacts then share no cache line with another's).
+  void compact_histories(ContactStore& store);
+
   std::vector<Vec3> offset_at_build_;
   long long builds_ = 0;
 };

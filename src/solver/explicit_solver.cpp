@@ -1,5 +1,7 @@
 #include "solver/explicit_solver.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -9,15 +11,37 @@
 #include "solver/run_failures.h"
 
 namespace pdamp {
+namespace {
 
-ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step)
+/// body(t, first, end) for each thread t on its run of particles (PassBuffers::particle_run: the
+/// contact pass's runs), or once over all particles on one thread.
+template <class Body>
+void on_particle_runs(int threads, const PassBuffers& runs, size_t n, Body&& body) {
+  if (threads == 1) {
+    body(0, size_t{0}, n);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const auto [first, end] = runs.particle_run(omp_get_thread_num(), omp_get_num_threads());
+    body(omp_get_thread_num(), first, end);
+  }
+}
+
+}  // namespace
+
+ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads)
     : model_(&model),
       dt_(step.dt),
       body_(model.gravity, model.centrifugal),
       laws_(select_contact_laws(model)),
       materials_(build_material_table(model, laws_, step.dt)),
       structure_(model, body_),
-      store_(laws_.stride) {
+      store_(laws_.stride),
+      threads_(std::max(1, threads.threads)),
+      loop_threads_(threads.every_phase || model.particles.size() >= kThreadedLoopsFromParticles ? threads_ : 1),
+      thread_every_phase_(threads.every_phase),
+      pass_buffers_(threads_) {
   const size_t n = model.particles.size();
   particles_.resize(n);
   double d_sum = 0.0;
@@ -117,6 +141,7 @@ void ExplicitSolver::rebuild_lists() {
   index_of_node_.clear();
   for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
   lists_.build(particles_, walls_, cavity_offset_, skin_, store_);
+  choose_contact_threads();
   // A centre outside a faceted cavity has left it (flat and cylindrical walls are checked in every
   // force pass, which runs on these lists right after).
   for (size_t k = 0; k < particles_.size(); ++k) {
@@ -127,6 +152,12 @@ void ExplicitSolver::rebuild_lists() {
       watch_.escaped_wall = -1 - particles_.cavity[k];
     }
   }
+}
+
+void ExplicitSolver::choose_contact_threads() {
+  const size_t entries = lists_.pairs.size() + lists_.walls.size();
+  contact_threads_ = thread_every_phase_ || entries >= kThreadedContactsFromEntries ? threads_ : 1;
+  if (threads_ > 1) pass_buffers_.prepare(lists_, particles_.size(), /*lists_replaced=*/true);
 }
 
 void ExplicitSolver::compute_forces(double dt_for_work) {
@@ -142,17 +173,23 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
         applied[k] = p.mass[k] * body_.coriolis(p.v[k] + 0.5 * dt_for_work * p.inv_mass[k] * p.force[k]);
   }
   // Clear forces, starting from the body loads.
-  for (size_t k = 0; k < n; ++k) {
-    p.force[k] = p.mass[k] * body_.acceleration(p.x[k]);
-    p.torque[k].setZero();
-  }
+  on_particle_runs(loop_threads_, pass_buffers_, n, [&](int, size_t first, size_t end) {
+    for (size_t k = first; k < end; ++k) {
+      p.force[k] = p.mass[k] * body_.acceleration(p.x[k]);
+      p.torque[k].setZero();
+    }
+  });
   timer_.mark(Phase::ClearForces);
 
   for (Vec3& f : cavity_force_) f.setZero();
   context_.dt = dt_for_work;
   watch_.worst_overlap = 0.0;
-  laws_.pairs(p, lists_.pairs, store_, context_, work_, watch_);
-  laws_.walls(p, lists_.walls, store_, context_, work_, watch_);
+  if (contact_threads_ > 1) {
+    laws_.threaded(p, lists_, store_, context_, work_, watch_, pass_buffers_);
+  } else {
+    laws_.pairs(p, lists_.pairs, store_, context_, work_, watch_);
+    laws_.walls(p, lists_.walls, store_, context_, work_, watch_);
+  }
   timer_.mark(Phase::Contacts);
 
   for (Vec3& r : reaction_) r.setZero();
@@ -193,16 +230,24 @@ double ExplicitSolver::kick_and_drift(double dt) {
   ParticleState& p = particles_;
   const double half = 0.5 * dt;
   // Half kick and drift; track how far anything moved since the lists were built.
+  std::vector<double>& run_move2 = run_scratch_;  // per thread: a largest move is a largest move in any order
+  run_move2.assign(static_cast<size_t>(loop_threads_), 0.0);
+  on_particle_runs(loop_threads_, pass_buffers_, p.size(), [&](int t, size_t first, size_t end) {
+    double max_move2 = 0.0;
+    bool finite = true;
+    for (size_t k = first; k < end; ++k) {
+      p.v[k] += half * p.inv_mass[k] * p.force[k];
+      p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
+      p.x[k] += dt * p.v[k];
+      const double moved2 = (p.x[k] - p.x_at_build[k]).squaredNorm();
+      finite = finite && std::isfinite(moved2);
+      max_move2 = std::max(max_move2, moved2);
+    }
+    run_move2[static_cast<size_t>(t)] = finite ? max_move2 : INFINITY;
+  });
   double max_move2 = 0.0;
-  bool finite = true;
-  for (size_t k = 0; k < p.size(); ++k) {
-    p.v[k] += half * p.inv_mass[k] * p.force[k];
-    p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
-    p.x[k] += dt * p.v[k];
-    const double moved2 = (p.x[k] - p.x_at_build[k]).squaredNorm();
-    finite = finite && std::isfinite(moved2);
-    max_move2 = std::max(max_move2, moved2);
-  }
+  for (double m : run_move2) max_move2 = std::max(max_move2, m);
+  const bool finite = std::isfinite(max_move2);
   structure_.begin_step(time_, dt);
   time_ += dt;
   ++steps_;
@@ -214,10 +259,12 @@ double ExplicitSolver::kick_and_drift(double dt) {
 
 void ExplicitSolver::kick(double half) {
   ParticleState& p = particles_;
-  for (size_t k = 0; k < p.size(); ++k) {
-    p.v[k] += half * p.inv_mass[k] * p.force[k];
-    p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
-  }
+  on_particle_runs(loop_threads_, pass_buffers_, p.size(), [&](int, size_t first, size_t end) {
+    for (size_t k = first; k < end; ++k) {
+      p.v[k] += half * p.inv_mass[k] * p.force[k];
+      p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
+    }
+  });
 }
 
 void ExplicitSolver::check_failures() const {

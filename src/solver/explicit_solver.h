@@ -24,9 +24,23 @@ namespace pdamp {
 /// Overlap (fraction of the smaller radius) beyond which a run stops: the step is too large.
 constexpr double kOverlapLimit = 0.05;
 
+/// Each phase runs on the threads asked only when it has enough work: below these sizes the
+/// threads' start and merge cost more than they save (measured, docs/benchmarks.md). The results
+/// are the same bits either way.
+constexpr size_t kThreadedLoopsFromParticles = 4000;   ///< integration and force clearing
+constexpr size_t kThreadedContactsFromEntries = 2000;  ///< the contact pass: pair and wall list entries
+
+/// The threads a run may use.
+struct ThreadPlan {
+  int threads = 1;
+  bool every_phase = false;  ///< thread every phase whatever its size (for tests and measurements)
+};
+
 class ExplicitSolver final : public RunView {
  public:
-  ExplicitSolver(const Model& model, const TimeStepChoice& step);
+  /// `threads`: the threads asked for; each phase uses them when it has enough work (see
+  /// kThreadedLoopsFromParticles), and the results are the same bits for any count.
+  ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads = {});
   ExplicitSolver(const ExplicitSolver&) = delete;  // context_ points into this object
   ExplicitSolver& operator=(const ExplicitSolver&) = delete;
 
@@ -50,6 +64,10 @@ class ExplicitSolver final : public RunView {
   const std::string& law_description() const { return laws_.description; }
   const ContactLaws& laws() const { return laws_; }
   double skin() const { return skin_; }
+  int threads() const { return threads_; }
+  /// Threads the particle loops and, since the last list build, the contact pass run on.
+  int loop_threads() const { return loop_threads_; }
+  int contact_threads() const { return contact_threads_; }
   /// The complete dynamic state (solver/solver_state.h), and back: a solver built from the same model
   /// and given a saved state continues exactly as the saved one would have. restore_state throws
   /// RunError when the state does not fit this model (sizes, dt, history stride).
@@ -65,6 +83,8 @@ class ExplicitSolver final : public RunView {
   void kick(double half);
   void compute_forces(double dt_for_work);
   void rebuild_lists();
+  /// The contact pass's threads for the lists just built (or restored), its buffers prepared.
+  void choose_contact_threads();
   void update_cavities();
   void check_failures() const;
 
@@ -86,12 +106,16 @@ class ExplicitSolver final : public RunView {
   ContactStore store_;
   ContactWork work_;
   ContactWatch watch_;
+  int threads_ = 1, loop_threads_ = 1, contact_threads_ = 1;
+  bool thread_every_phase_ = false;
+  PassBuffers pass_buffers_;
   ContactContext context_;  ///< what the force pass reads besides the particles, set up once
   PhaseTimer timer_;
   std::unordered_map<int, Vec3> x0_;
   std::unordered_map<int, int> index_of_node_;
   double particle_external_ = 0.0;
   std::vector<Vec3> applied_scratch_;
+  std::vector<double> run_scratch_;
   bool particle_loads_ = false;
   bool has_facets_ = false;
   double initial_stored_ = 0.0;

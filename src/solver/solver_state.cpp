@@ -104,6 +104,7 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   index_of_node_.clear();
   for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
   watch_ = ContactWatch{};
+  choose_contact_threads();
 }
 
 }  // namespace pdamp
