@@ -62,6 +62,8 @@ $ seconds held at each frequency (ours; see above)
 R DWELL   , 1.0
 $ stiffness scaling of the contacts (SFS of *CONTACT_PARTICLE; 1 = the materials' moduli)
 R SFS     , 1.0
+$ 1: the step follows the spheres' measured impact speeds (DTADAPT of *CONTROL_PARTICLE; 0: fixed)
+I DTADAPT , 0
 $ spheres (paper): diameter [in], count; placement seed (ours)
 R DIAM    , 0.0625
 I N_PART  , 64
@@ -112,4 +114,7 @@ $#     id1       id2       id3
 *CONTACT_PARTICLE
 $#    fric     fricw    tmodel      gamt    nmodel       cor        kn       sfs
     &MU_ON    &MU_ON   &TMODEL       0.0         2      &COR                &SFS
+*CONTROL_PARTICLE
+$#    vmax      skin   dtadapt
+       0.0       0.0  &DTADAPT
 *END

@@ -93,6 +93,21 @@ std::string threads_account(const RunRequest& request, const ExplicitSolver& sol
          std::to_string(kThreadedContactsFromEntries) + " list entries, chosen again at each build)" + same;
 }
 
+/// DTADAPT 1: each change of the step since the last call, in the log (the first kLoggedChanges).
+void log_step_changes(RunLog& log, const ExplicitSolver& solver, size_t& logged) {
+  constexpr size_t kLoggedChanges = 200;
+  const std::vector<StepChange>& changes = solver.step_changes();
+  for (; logged < changes.size(); ++logged) {
+    if (logged >= kLoggedChanges) continue;
+    const StepChange& c = changes[logged];
+    log.line("Step at t = " + format_real(c.time) + " (step " + std::to_string(c.step) +
+             "): " + format_significant(c.from) + " -> " + format_significant(c.to) + ", impact speed measured " +
+             format_significant(c.measured_speed) + " (the fastest listed pair or wall), x VMARGIN " +
+             format_significant(solver.model().controls.speed_margin) + " <= ladder speed " +
+             format_significant(c.rung_speed) + (logged + 1 == kLoggedChanges ? "; later changes not logged" : ""));
+  }
+}
+
 /// The log's account of the run before its first step: the model, the laws, the step.
 void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver& solver, const TimeStepChoice& step,
                    bool restarted) {
@@ -108,6 +123,13 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
   for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
   log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
   log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
+  if (solver.adaptive_step())
+    log.line(
+        "Adaptive step (DTADAPT 1): chosen again at each neighbour-list build from the measured impact speed x "
+        "VMARGIN " +
+        format_significant(solver.model().controls.speed_margin) + ", among the automatic steps at " +
+        std::to_string(kLadderRungs) + " speeds from " + format_significant(kLadderBottom) +
+        " to 128 x the speed above; now " + format_significant(solver.dt()));
   log.line("Threads: " + threads_account(request, solver));
   log.line("Neighbour skin: " + format_real(solver.skin()));
 }
@@ -175,7 +197,9 @@ RunOutcome run_job(const RunRequest& request) {
       request.terminal);
   const auto wall_start = std::chrono::steady_clock::now();
   // The outputs between steps are the step's last phase in the log's performance table.
+  size_t logged_changes = 0;
   auto write_outputs = [&] {
+    log_step_changes(log, solver, logged_changes);
     solver.timer().start();
     schedule.write_due(solver);
     solver.timer().mark(Phase::Outputs);

@@ -56,8 +56,8 @@ class PassBuffers {
   std::pair<int, int> block_run(int t, int team) const;
   std::pair<size_t, size_t> particle_run(int t, int team) const;
 
-  std::vector<PairPush> pair_push;  ///< by pair entry; valid where the entry touches
-  std::vector<WallPush> wall_push;  ///< by wall entry; valid where the entry touches
+  std::vector<PairPush> pair_push;        ///< by pair entry; valid where the entry touches
+  std::vector<WallPush> wall_push;        ///< by wall entry; valid where the entry touches
   std::vector<std::uint32_t> pair_start;  ///< particle k's references are refs[pair_start[k] .. pair_start[k+1])
   std::vector<std::uint32_t> refs;        ///< 2q when k is entry q's i, 2q + 1 when it is its j; in list order
   std::vector<std::uint32_t> wall_start;  ///< particle k's wall entries are [wall_start[k], wall_start[k+1])

@@ -68,9 +68,9 @@ struct ThreadedKernel {
     return log.histories.data() + at;
   }
 
-  [[gnu::flatten]] static void compute_pairs(ParticleState& p, const std::vector<PairEntry>& list,
-                                             ContactStore& store, const ContactContext& ctx, PassBuffers& b,
-                                             ThreadLog& log, int b0, int b1, bool planned) {
+  [[gnu::flatten]] static void compute_pairs(ParticleState& p, const std::vector<PairEntry>& list, ContactStore& store,
+                                             const ContactContext& ctx, PassBuffers& b, ThreadLog& log, int b0, int b1,
+                                             bool planned) {
     log.pair_events.clear();
     log.pair_watch = ContactWatch{};
     for (int block = b0; block < b1; ++block) b.pair_work[static_cast<size_t>(block)] = BlockWork{};
@@ -114,9 +114,9 @@ struct ThreadedKernel {
     if (block_id >= 0) b.pair_work[static_cast<size_t>(block_id)] = block;
   }
 
-  [[gnu::flatten]] static void compute_walls(ParticleState& p, const std::vector<WallEntry>& list,
-                                             ContactStore& store, const ContactContext& ctx, PassBuffers& b,
-                                             ThreadLog& log, int b0, int b1, bool planned) {
+  [[gnu::flatten]] static void compute_walls(ParticleState& p, const std::vector<WallEntry>& list, ContactStore& store,
+                                             const ContactContext& ctx, PassBuffers& b, ThreadLog& log, int b0, int b1,
+                                             bool planned) {
     log.wall_events.clear();
     log.wall_watch = ContactWatch{};
     for (int block = b0; block < b1; ++block) b.wall_work[static_cast<size_t>(block)] = BlockWork{};

@@ -1,6 +1,7 @@
 #include "io/run_log.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -44,7 +45,11 @@ void RunLog::performance(const RunView& run, double wall_seconds) {
   const double particle_steps = static_cast<double>(run.particles().size()) * static_cast<double>(run.steps());
   out_ << "== Performance ==\n";
   out_ << "  wall time: " << format_significant(wall_seconds, 4) << " s\n";
-  out_ << "  steps: " << run.steps() << " of dt " << format_real(run.dt()) << "\n";
+  out_ << "  steps: " << run.steps() << " of dt " << format_real(run.dt());
+  // An adaptive step (DTADAPT 1) changed along the way: its mean too.
+  const double mean = run.steps() > 0 ? run.time() / static_cast<double>(run.steps()) : run.dt();
+  if (std::abs(mean - run.dt()) > 1e-6 * run.dt()) out_ << " at the end, " << format_significant(mean) << " on average";
+  out_ << "\n";
   out_ << "  particles: " << run.particles().size() << "\n";
   out_ << "  particle-steps per second: "
        << format_significant(wall_seconds > 0 ? particle_steps / wall_seconds : 0.0, 4) << "\n";

@@ -8,12 +8,15 @@
 namespace pdamp {
 
 struct Controls {
-  double end_time = 0.0;         // ENDTIM
-  long long end_cycle = 0;       // ENDCYC, 0 = no limit
-  double fixed_time_step = 0.0;  // DTINIT, 0 = automatic
-  double time_step_scale = 1.0;  // TSSFAC
-  double impact_speed = 0.0;     // VMAX for the contact time, 0 = estimate
-  double skin = 0.0;             // neighbour-list skin, 0 = automatic
+  double end_time = 0.0;          // ENDTIM
+  long long end_cycle = 0;        // ENDCYC, 0 = no limit
+  double fixed_time_step = 0.0;   // DTINIT, 0 = automatic
+  double time_step_scale = 1.0;   // TSSFAC
+  double impact_speed = 0.0;      // VMAX for the contact time, 0 = estimate
+  double skin = 0.0;              // neighbour-list skin, 0 = automatic
+  bool adaptive_step = false;     // DTADAPT: the automatic step follows the measured speeds
+  double speed_margin = 1.5;      // VMARGIN: factor on the measured speed for the adaptive step
+  SourceLocation particle_where;  // *CONTROL_PARTICLE
   SourceLocation termination_where;
 };
 

@@ -41,6 +41,8 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
       threads_(std::max(1, threads.threads)),
       loop_threads_(threads.every_phase || model.particles.size() >= kThreadedLoopsFromParticles ? threads_ : 1),
       thread_every_phase_(threads.every_phase),
+      ladder_(model.controls.adaptive_step ? step_ladder(model, step) : StepLadder{}),
+      rung_(kLadderStart),
       pass_buffers_(threads_) {
   const size_t n = model.particles.size();
   particles_.resize(n);
@@ -142,6 +144,7 @@ void ExplicitSolver::rebuild_lists() {
   for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
   lists_.build(particles_, walls_, cavity_offset_, skin_, store_);
   choose_contact_threads();
+  adapt_step();
   // A centre outside a faceted cavity has left it (flat and cylindrical walls are checked in every
   // force pass, which runs on these lists right after).
   for (size_t k = 0; k < particles_.size(); ++k) {
@@ -152,6 +155,42 @@ void ExplicitSolver::rebuild_lists() {
       watch_.escaped_wall = -1 - particles_.cavity[k];
     }
   }
+}
+
+void ExplicitSolver::adapt_step() {
+  if (ladder_.speeds.empty()) return;
+  // Only listed pairs and walls can meet before the next build: their relative speeds are the
+  // impact speeds the run can have until then.
+  const ParticleState& p = particles_;
+  double fastest2 = 0.0;
+  for (const PairEntry& e : lists_.pairs)
+    fastest2 = std::max(fastest2, (p.v[static_cast<size_t>(e.i)] - p.v[static_cast<size_t>(e.j)]).squaredNorm());
+  for (const WallEntry& e : lists_.walls) {
+    const size_t cavity = static_cast<size_t>(walls_[static_cast<size_t>(e.wall)].cavity);
+    fastest2 = std::max(fastest2, (p.v[static_cast<size_t>(e.i)] - cavity_velocity_[cavity]).squaredNorm());
+  }
+  StepChange change;
+  change.measured_speed = std::sqrt(fastest2);
+  const int rung = ladder_.rung_for(model_->controls.speed_margin * change.measured_speed);
+  // Faster: the step shrinks at once. Slower: it grows only when the speed has dropped two rungs,
+  // so that a speed near a rung's edge does not flip the step at every build.
+  if (rung < rung_ && rung > rung_ - 2) return;
+  rung_ = rung;
+  const double dt = ladder_.steps[static_cast<size_t>(rung)];
+  change.rung_speed = ladder_.speeds[static_cast<size_t>(rung)];
+  if (dt == dt_) return;
+  change.time = time_;
+  change.step = steps_;
+  change.from = dt_;
+  change.to = dt;
+  step_changes_.push_back(change);
+  set_step(dt);
+}
+
+void ExplicitSolver::set_step(double dt) {
+  dt_ = dt;
+  if (!ladder_.speeds.empty()) rung_ = ladder_.rung_of_step(dt);
+  materials_ = build_material_table(*model_, laws_, dt_);
 }
 
 void ExplicitSolver::choose_contact_threads() {

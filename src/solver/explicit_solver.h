@@ -36,6 +36,15 @@ struct ThreadPlan {
   bool every_phase = false;  ///< thread every phase whatever its size (for tests and measurements)
 };
 
+/// A change of the adaptive step (DTADAPT 1), at a list build.
+struct StepChange {
+  double time = 0.0;
+  long long step = 0;
+  double from = 0.0, to = 0.0;  ///< the step before and after
+  double measured_speed = 0.0;  ///< the largest relative speed of a listed pair or wall contact
+  double rung_speed = 0.0;      ///< the ladder's speed whose step was taken (>= measured x VMARGIN)
+};
+
 class ExplicitSolver final : public RunView {
  public:
   /// `threads`: the threads asked for; each phase uses them when it has enough work (see
@@ -65,6 +74,9 @@ class ExplicitSolver final : public RunView {
   const ContactLaws& laws() const { return laws_; }
   double skin() const { return skin_; }
   int threads() const { return threads_; }
+  /// Every change of the adaptive step so far (empty unless DTADAPT 1).
+  const std::vector<StepChange>& step_changes() const { return step_changes_; }
+  bool adaptive_step() const { return !ladder_.speeds.empty(); }
   /// Threads the particle loops and, since the last list build, the contact pass run on.
   int loop_threads() const { return loop_threads_; }
   int contact_threads() const { return contact_threads_; }
@@ -83,6 +95,10 @@ class ExplicitSolver final : public RunView {
   void kick(double half);
   void compute_forces(double dt_for_work);
   void rebuild_lists();
+  /// DTADAPT 1: the step of the speeds the particles have now (at a list build).
+  void adapt_step();
+  /// The laws' coefficients that depend on the step (Lee-Radok's recursion weights) for dt_.
+  void set_step(double dt);
   /// The contact pass's threads for the lists just built (or restored), its buffers prepared.
   void choose_contact_threads();
   void update_cavities();
@@ -108,6 +124,9 @@ class ExplicitSolver final : public RunView {
   ContactWatch watch_;
   int threads_ = 1, loop_threads_ = 1, contact_threads_ = 1;
   bool thread_every_phase_ = false;
+  StepLadder ladder_;
+  int rung_ = 0;  ///< the ladder's rung of dt_ (the initial speed's at the start)
+  std::vector<StepChange> step_changes_;
   PassBuffers pass_buffers_;
   ContactContext context_;  ///< what the force pass reads besides the particles, set up once
   PhaseTimer timer_;

@@ -72,7 +72,8 @@ SolverState ExplicitSolver::save_state() const {
 }
 
 void ExplicitSolver::restore_state(const SolverState& s) {
-  if (std::memcmp(&s.dt, &dt_, sizeof dt_) != 0)
+  // An adaptive step (DTADAPT 1) is part of the state; a fixed one must be this model's.
+  if (adaptive_step() ? !(s.dt > 0.0 && std::isfinite(s.dt)) : std::memcmp(&s.dt, &dt_, sizeof dt_) != 0)
     throw RunError("restart: the saved time step " + std::to_string(s.dt) + " is not this model's " +
                    std::to_string(dt_));
   const size_t n = particles_.size();
@@ -88,6 +89,7 @@ void ExplicitSolver::restore_state(const SolverState& s) {
     if (e.i < 0 || static_cast<size_t>(e.i) >= n || e.wall < 0 || static_cast<size_t>(e.wall) >= walls_.size())
       throw RunError("restart: a wall contact names a particle or wall that does not exist");
 
+  if (adaptive_step()) set_step(s.dt);
   structure_.restore_state(s.structure);
   store_.restore_state(s.store);
   lists_.restore_state(s.lists);

@@ -171,6 +171,10 @@ std::string explain(const Model& m, const TimeScales& t, const TimeStepChoice& c
 }  // namespace
 
 TimeStepChoice choose_time_step(const Model& m) {
+  if (m.controls.adaptive_step && m.controls.fixed_time_step > 0.0)
+    throw InputError(m.controls.particle_where, "CONTROL_PARTICLE", "DTADAPT",
+                     "DTADAPT 1 adapts the automatic step; *CONTROL_TIMESTEP fixes it with DTINIT " +
+                         format_significant(m.controls.fixed_time_step) + " (give one or the other)");
   TimeStepChoice c;
   c.impact_speed = m.controls.impact_speed;
   if (c.impact_speed <= 0.0) {
@@ -188,6 +192,33 @@ TimeStepChoice choose_time_step(const Model& m) {
   }
   c.explanation = explain(m, t, c);
   return c;
+}
+
+int StepLadder::rung_for(double v) const {
+  size_t k = 0;
+  while (k + 1 < speeds.size() && speeds[k] < v) ++k;
+  return static_cast<int>(k);
+}
+
+int StepLadder::rung_of_step(double dt) const {
+  size_t best = 0;
+  for (size_t k = 1; k < steps.size(); ++k)
+    if (std::abs(steps[k] - dt) < std::abs(steps[best] - dt)) best = k;
+  return static_cast<int>(best);
+}
+
+StepLadder step_ladder(const Model& m, const TimeStepChoice& initial) {
+  StepLadder ladder;
+  if (!(initial.impact_speed > 0.0)) return ladder;
+  for (int k = 0; k < kLadderRungs; ++k) {
+    const double v = initial.impact_speed * kLadderBottom * std::pow(std::sqrt(2.0), k);
+    TimeStepChoice c;
+    c.impact_speed = v;
+    automatic_step(m, time_scales(m, v), c);
+    ladder.speeds.push_back(v);
+    ladder.steps.push_back(c.dt);
+  }
+  return ladder;
 }
 
 }  // namespace pdamp

@@ -3,6 +3,7 @@
 // time and a fraction of the normal law's contact time at the impact speed VMAX (or an estimate of
 // it), and below any limit the tangential law sets.
 #include <string>
+#include <vector>
 
 #include "model/model.h"
 
@@ -22,7 +23,26 @@ struct TimeStepChoice {
 constexpr double kRayleighFraction = 0.2;
 constexpr double kStepsPerContact = 50.0;
 
+/// Throws InputError when DTADAPT 1 comes with a fixed DTINIT.
 TimeStepChoice choose_time_step(const Model& model);
+
+/// DTADAPT 1: the automatic step at a ladder of impact speeds around the initial one (VMAX or its
+/// estimate), from kLadderBottom times it up in steps of sqrt 2, so that the run can take the
+/// step of the speed it measures at each list build (the step of the first rung at or above it)
+/// without deriving the time scales again. The bottom rung is the slowest speed a step is ever
+/// chosen for: at rest the contact time would be unbounded.
+struct StepLadder {
+  std::vector<double> speeds;  ///< ascending
+  std::vector<double> steps;   ///< the automatic step at each speed
+  /// The first rung at or above speed v (the top one beyond it).
+  int rung_for(double v) const;
+  /// The rung whose step is closest to dt (a restored step).
+  int rung_of_step(double dt) const;
+};
+constexpr double kLadderBottom = 0.125;
+constexpr int kLadderRungs = 21;  ///< 1/8 to 128 times the initial speed
+constexpr int kLadderStart = 6;   ///< the rung of the initial speed itself
+StepLadder step_ladder(const Model& model, const TimeStepChoice& initial);
 
 /// Rayleigh wave time across a sphere: pi r sqrt(rho/G) / (0.1631 nu + 0.8766).
 double rayleigh_time(double radius, double density, double youngs, double poisson);

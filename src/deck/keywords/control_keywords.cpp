@@ -85,11 +85,20 @@ KeywordSpec control_particle_keyword() {
   KeywordSpec k{"CONTROL_PARTICLE", "particle solver settings (pdamp)", {}, {}, true, nullptr};
   k.head = {CardSpec{{optional_real("VMAX", 0.0, "length/time", non_negative(),
                                     "impact speed for the Hertz contact-time estimate (0: estimate it)"),
-                      optional_real("SKIN", 0.0, "length", non_negative(), "neighbour-list skin (0: automatic)")}}};
+                      optional_real("SKIN", 0.0, "length", non_negative(), "neighbour-list skin (0: automatic)"),
+                      optional_int("DTADAPT", 0, {0, 1},
+                                   "1: the automatic step follows the particles' measured speeds, set again at "
+                                   "each neighbour-list build (0: fixed from VMAX or its estimate)"),
+                      optional_real("VMARGIN", 1.5, "1", Bounds{1.0, 1e6},
+                                    "DTADAPT 1: the measured speed is multiplied by this before its contact time "
+                                    "sets the step")}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     const ParsedCard& c = b.head()[0];
     m.model().controls.impact_speed = c.real("VMAX");
     m.model().controls.skin = c.real("SKIN");
+    m.model().controls.adaptive_step = c.integer("DTADAPT") == 1;
+    m.model().controls.speed_margin = c.real("VMARGIN");
+    m.model().controls.particle_where = c.where();
   };
   return k;
 }

@@ -38,10 +38,10 @@ void check_same_bytes_for_thread_counts(const std::string& deck, const std::stri
   std::vector<fs::path> outputs;
   for (int threads : {1, 2, 3}) {
     const fs::path out = dir / ("threads_" + std::to_string(threads));
-    const auto r = pdamp::test::run_pdamp("run " + quoted(source.string()) + " " + defines + " -o " +
-                                              quoted(out.string()) + " --threads " + std::to_string(threads) +
-                                              " --thread-every-phase",
-                                          dir.path());
+    const auto r =
+        pdamp::test::run_pdamp("run " + quoted(source.string()) + " " + defines + " -o " + quoted(out.string()) +
+                                   " --threads " + std::to_string(threads) + " --thread-every-phase",
+                               dir.path());
     INFO(deck << " at " << threads << " threads: " << r.err);
     REQUIRE(r.status == 0);
     const std::string log = pdamp::test::read_file(out / "pdamp.log");
@@ -62,8 +62,7 @@ void check_same_bytes_for_thread_counts(const std::string& deck, const std::stri
 
 }  // namespace
 
-TEST_CASE("threads: a dense settled bed of 1000 spheres, outputs byte-identical at 1, 2 and 3 threads",
-          "[threads]") {
+TEST_CASE("threads: a dense settled bed of 1000 spheres, outputs byte-identical at 1, 2 and 3 threads", "[threads]") {
   check_same_bytes_for_thread_counts("tests/regression/decks/threads_settled_bed.k", "");
 }
 
