@@ -30,7 +30,11 @@ cm, g, s
 I CONFIG  , 7
 $ stiffness scaling of the contacts (SFS of *CONTACT_PARTICLE; 1 = the materials' moduli)
 R SFS     , 1.0
+$ 1: the step follows the spheres' measured impact speeds (DTADAPT of *CONTROL_PARTICLE; 0: fixed)
+I DTADAPT , 0
 R U0      , 0.05
+$ placement seed of the spheres (ours)
+I SEED    , 2000
 R T_END   , 2.0
 R T_SETTLE, 0.0
 *PARAMETER_EXPRESSION
@@ -54,7 +58,7 @@ $#     pid     secid       mid
          1         0         1
 *PARTICLE_GENERATE
 $#     pid     cavid         n    radius      seed
-         1         1   &N_PART   &RADIUS      2000
+         1         1   &N_PART   &RADIUS     &SEED
 *CONTACT_PARTICLE
 $#    fric     fricw    tmodel      gamt    nmodel       cor        kn       sfs
        0.3       0.3         1                                              &SFS
@@ -80,6 +84,9 @@ $#  endtim
 *CONTROL_TIMESTEP
 $#  dtinit    tssfac
        0.0       0.9
+*CONTROL_PARTICLE
+$#    vmax      skin   dtadapt
+       0.0       0.0  &DTADAPT
 *DATABASE_HISTORY_NODE
          1
 *DATABASE_NODOUT

@@ -28,7 +28,7 @@ constexpr double kOverlapLimit = 0.05;
 /// threads' start and merge cost more than they save (measured, docs/benchmarks.md). The results
 /// are the same bits either way.
 constexpr size_t kThreadedLoopsFromParticles = 4000;   ///< integration and force clearing
-constexpr size_t kThreadedContactsFromEntries = 2000;  ///< the contact pass: pair and wall list entries
+constexpr size_t kThreadedContactsFromEntries = 8000;  ///< the contact pass: pair and wall list entries
 
 /// The threads a run may use.
 struct ThreadPlan {

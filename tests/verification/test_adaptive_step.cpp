@@ -21,9 +21,10 @@ constexpr double kRho = 7860.0, kE = 1.93e11, kNu = 0.29, kR = 0.001;
 // A 1 mm steel sphere 0.5 mm above the box floor (z = -0.1), falling at 0.5 m/s; no gravity. At
 // these speeds the contact time, not the Rayleigh time, sets the automatic step.
 std::string wall_impact(double vmax, int adapt) {
-  return box_deck("*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
-                  "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n" +
-                  std::to_string(vmax) + ", 0.0, " + std::to_string(adapt) + ", 1.5\n*CONTROL_TERMINATION\n1.0\n");
+  return box_deck(
+      "*NODE\n2, 0.0, 0.0, -0.0985\n*PARTICLE_SPHERE\n2, 1, 0.001\n"
+      "*INITIAL_VELOCITY_NODE\n2, 0.0, 0.0, -0.5\n*CONTROL_PARTICLE\n" +
+      std::to_string(vmax) + ", 0.0, " + std::to_string(adapt) + ", 1.5\n*CONTROL_TERMINATION\n1.0\n");
 }
 
 struct Impact {
