@@ -1,14 +1,16 @@
 #pragma once
 // The force pass of ForceKernel<Normal, Tangential> on several threads, with the serial pass's
 // results bit for bit, whatever the thread count:
-//  1. each thread takes a run of whole blocks (pass_blocks.h) and computes its pairs' and walls'
-//     pushes, the blocks' work, and logs the slots to give back or take (a new contact's history
-//     is computed from zero in the log, as a freshly zeroed slot would be);
+//  1. each thread takes a run of whole blocks (pass_blocks.h) and computes its pairs and walls: it
+//     adds them at once to the particles whose every contact lies in its run (PassBuffers::direct,
+//     in list order, as the serial pass does), pushes them for the others, sums the blocks' work,
+//     and logs the slots to give back or take (a new contact's history is computed from zero in
+//     the log, as a freshly zeroed slot would be);
 //  2. one thread replays the slot events in list order (the store hands out the serial pass's
 //     slots), merges the watches in list order, adds the blocks' work in block order and sums the
 //     cavities' reactions in wall-list order;
-//  3. each particle gathers its pushes in list order, pairs then walls: the serial pass's order of
-//     additions to that particle.
+//  3. each shared particle gathers its pushes in list order, pairs then walls: the serial pass's
+//     order of additions to that particle.
 #include <omp.h>
 
 #include <algorithm>
