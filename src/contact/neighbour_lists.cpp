@@ -129,11 +129,8 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
                          p.node_id[k]});
     }
   }
-  // Contacts that are no longer candidates cannot be touching; give their history back.
-  std::vector<int> orphans;
-  for (const auto& [key, slot] : carried) orphans.push_back(slot);
-  std::sort(orphans.begin(), orphans.end());
-  for (int slot : orphans) store.release(slot);
+  // Contacts that are no longer candidates cannot be touching: compacting keeps only the listed
+  // ones' histories, so theirs are gone.
   compact_histories(store);
 
   for (size_t k = 0; k < n; ++k) p.x_at_build[k] = p.x[k];

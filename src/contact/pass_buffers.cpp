@@ -31,17 +31,15 @@ void PassBuffers::plan_runs(const NeighbourLists& lists, size_t particles) {
   }
 }
 
-void PassBuffers::prepare(const NeighbourLists& lists, size_t particles, bool lists_replaced) {
+void PassBuffers::index(const NeighbourLists& lists, size_t particles) {
   const size_t blocks = (particles + kBlockParticles - 1) / kBlockParticles;
-  pair_work.resize(blocks);  // first, for first_block()
+  pair_work.resize(blocks);
   wall_work.resize(blocks);
   particles_ = particles;
-  // Zeroed: the gather reads every entry's push, touching or not (threaded_kernel.h).
+  // Finite values everywhere: the gather reads every entry's push, touching or not, and keeps
+  // only the touching ones (threaded_kernel.h).
   pair_push.resize(lists.pairs.size(), PairPush{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
   wall_push.resize(lists.walls.size(), WallPush{Vec3::Zero(), Vec3::Zero()});
-  if (!lists_replaced && indexed_build_ == lists.builds() && indexed_pairs_ == lists.pairs.size() &&
-      indexed_walls_ == lists.walls.size() && indexed_particles_ == particles)
-    return;
   // Counting sort of the references by particle; filling in list order keeps each particle's
   // references in list order, the order the serial pass adds them in.
   pair_start.assign(particles + 1, 0);
@@ -80,11 +78,6 @@ void PassBuffers::prepare(const NeighbourLists& lists, size_t particles, bool li
       if (!direct[u]) shared.push_back(static_cast<std::uint32_t>(k));
     }
   }
-
-  indexed_build_ = lists.builds();
-  indexed_pairs_ = lists.pairs.size();
-  indexed_walls_ = lists.walls.size();
-  indexed_particles_ = particles;
 }
 
 }  // namespace pdamp

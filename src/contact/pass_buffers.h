@@ -46,9 +46,9 @@ class PassBuffers {
   explicit PassBuffers(int threads = 1) : logs(static_cast<size_t>(threads)) {}
   int threads() const { return static_cast<int>(logs.size()); }
 
-  /// Sizes the buffers for these lists and rebuilds the gather index when they were rebuilt (or
-  /// replaced, by a restart).
-  void prepare(const NeighbourLists& lists, size_t particles, bool lists_replaced = false);
+  /// Sizes the buffers for these lists and builds the gather index, the threads' runs and the
+  /// direct particles: once per list build (or restore), before the pass runs on the lists.
+  void index(const NeighbourLists& lists, size_t particles);
 
   /// Thread t's run of whole blocks (pass_blocks.h), [first, end), in a team of `team`: for the
   /// planned team, runs of about equal contact entries, else of equal blocks. Every threaded phase
@@ -74,8 +74,6 @@ class PassBuffers {
 
   std::vector<int> run_start_;  ///< first block of each thread's run, and the block count
   size_t particles_ = 0;
-  long long indexed_build_ = -1;
-  size_t indexed_pairs_ = 0, indexed_walls_ = 0, indexed_particles_ = 0;
 };
 
 }  // namespace pdamp

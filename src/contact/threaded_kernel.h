@@ -29,7 +29,6 @@ struct ThreadedKernel {
 
   static void pass(ParticleState& p, NeighbourLists& lists, ContactStore& store, const ContactContext& ctx,
                    ContactWork& work, ContactWatch& watch, PassBuffers& b) {
-    b.prepare(lists, p.size());
 #pragma omp parallel num_threads(b.threads())
     {
       const int t = omp_get_thread_num(), team = omp_get_num_threads();

@@ -189,14 +189,13 @@ void ExplicitSolver::adapt_step() {
 
 void ExplicitSolver::set_step(double dt) {
   dt_ = dt;
-  if (!ladder_.speeds.empty()) rung_ = ladder_.rung_of_step(dt);
   materials_ = build_material_table(*model_, laws_, dt_);
 }
 
 void ExplicitSolver::choose_contact_threads() {
   const size_t entries = lists_.pairs.size() + lists_.walls.size();
   contact_threads_ = thread_every_phase_ || entries >= kThreadedContactsFromEntries ? threads_ : 1;
-  if (threads_ > 1) pass_buffers_.prepare(lists_, particles_.size(), /*lists_replaced=*/true);
+  if (threads_ > 1) pass_buffers_.index(lists_, particles_.size());
 }
 
 void ExplicitSolver::compute_forces(double dt_for_work) {

@@ -99,7 +99,7 @@ class ExplicitSolver final : public RunView {
   void adapt_step();
   /// The laws' coefficients that depend on the step (Lee-Radok's recursion weights) for dt_.
   void set_step(double dt);
-  /// The contact pass's threads for the lists just built (or restored), its buffers prepared.
+  /// The contact pass's threads for the lists just built (or restored), its buffers indexed.
   void choose_contact_threads();
   void update_cavities();
   void check_failures() const;

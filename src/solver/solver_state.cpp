@@ -89,7 +89,10 @@ void ExplicitSolver::restore_state(const SolverState& s) {
     if (e.i < 0 || static_cast<size_t>(e.i) >= n || e.wall < 0 || static_cast<size_t>(e.wall) >= walls_.size())
       throw RunError("restart: a wall contact names a particle or wall that does not exist");
 
-  if (adaptive_step()) set_step(s.dt);
+  if (adaptive_step()) {
+    set_step(s.dt);
+    rung_ = ladder_.rung_of_step(s.dt);
+  }
   structure_.restore_state(s.structure);
   store_.restore_state(s.store);
   lists_.restore_state(s.lists);
