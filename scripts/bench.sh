@@ -2,12 +2,20 @@
 # Benchmarks: pdamp on the decks of input_decks/bench/ and, with --peers, LIGGGHTS 3.8 and LAMMPS
 # 2022 (Debian packages liggghts, lammps) on the same workloads from ../shared/peers, one after
 # another on one core. Prints particle-steps per second (N * steps / loop time) for each.
-#   scripts/bench.sh [--peers] [WORKLOAD ...]      e.g. scripts/bench.sh --peers w1b_settled_N1000
+# With --threads, pdamp also runs each workload on 2 threads (`--threads 2`, recorded as pdamp-2t).
+#   scripts/bench.sh [--peers] [--threads] [WORKLOAD ...]   e.g. scripts/bench.sh --peers w1b_settled_N1000
 # Results also go to build/bench/results.tsv. Run it on a quiet machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 peers=no
-if [ "${1:-}" = "--peers" ]; then peers=yes; shift; fi
+threads=no
+while [ $# -gt 0 ]; do
+  case $1 in
+    --peers) peers=yes; shift ;;
+    --threads) threads=yes; shift ;;
+    *) break ;;
+  esac
+done
 workloads=("$@")
 [ ${#workloads[@]} -gt 0 ] || workloads=(w1_settle_N64 w1_settle_N1000 w1_settle_N10000 w1b_settled_N64
                                          w1b_settled_N1000 w1b_settled_N10000 w2_vibrated_N64 w2_vibrated_N1000)
@@ -37,11 +45,17 @@ peer_run() {  # code input vars...
 for w in "${workloads[@]}"; do
   deck=input_decks/bench/$w.k
   [ -f "$deck" ] || { echo "bench: no deck $deck" >&2; exit 2; }
-  build/pdamp run "$deck" -o "$out/$w" > /dev/null
-  n=$(awk '/^  particles:/ {print $2}' "$out/$w/pdamp.log")
-  steps=$(awk '/^  steps:/ {print $2}' "$out/$w/pdamp.log")
-  loop=$(awk '/^  wall time:/ {print $3}' "$out/$w/pdamp.log")
-  record "$w" pdamp "$n" "$steps" "$loop" "$(awk -v n="$n" -v s="$steps" -v t="$loop" 'BEGIN {print n * s / t}')"
+  codes=(pdamp)
+  [ $threads = no ] || codes+=(pdamp-2t)
+  for code in "${codes[@]}"; do
+    count=1
+    [ "$code" = pdamp ] || count=2
+    build/pdamp run "$deck" -o "$out/$w" --threads $count > /dev/null
+    n=$(awk '/^  particles:/ {print $2}' "$out/$w/pdamp.log")
+    steps=$(awk '/^  steps:/ {print $2}' "$out/$w/pdamp.log")
+    loop=$(awk '/^  wall time:/ {print $3}' "$out/$w/pdamp.log")
+    record "$w" "$code" "$n" "$steps" "$loop" "$(awk -v n="$n" -v s="$steps" -v t="$loop" 'BEGIN {print n * s / t}')"
+  done
   [ $peers = yes ] || continue
   N=${w##*_N}
   . "$peer_dir/data/box_N$N.env"

@@ -158,8 +158,8 @@ struct ForceKernel {
     c.radius = p.radius[i] * p.radius[j] / rsum;
     c.mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     if constexpr (Tangential::kNeedsSlipMass)
-      c.slip_mass =
-          1.0 / (p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] + arm_j * arm_j * p.inv_inertia[j]);
+      c.slip_inverse_mass =
+          p.inv_mass[i] + p.inv_mass[j] + arm_i * arm_i * p.inv_inertia[i] + arm_j * arm_j * p.inv_inertia[j];
     c.dt = dt;
     c.contact_radius = std::sqrt(c.radius * c.overlap);
     const MaterialPair& mp = (*ctx.pp_table)[static_cast<size_t>(p.material[i] * ctx.material_count + p.material[j])];
@@ -343,7 +343,7 @@ struct ForceKernel {
     c.radius =
         g.curvature_radius > 0.0 ? p.radius[i] * g.curvature_radius / (g.curvature_radius - p.radius[i]) : p.radius[i];
     c.mass = p.mass[i];
-    if constexpr (Tangential::kNeedsSlipMass) c.slip_mass = 1.0 / (p.inv_mass[i] + arm * arm * p.inv_inertia[i]);
+    if constexpr (Tangential::kNeedsSlipMass) c.slip_inverse_mass = p.inv_mass[i] + arm * arm * p.inv_inertia[i];
     c.dt = ctx.dt;
     c.contact_radius = std::sqrt(c.radius * c.overlap);
     const MaterialPair& mp = (*ctx.pw_table)[static_cast<size_t>(p.material[i] * ctx.material_count + w.material)];

@@ -27,9 +27,11 @@ struct CoulombTangential {
   [[gnu::always_inline]] static Vec3 force(const ContactInput& c, const MaterialPair& p, double normal_force,
                                            double* /*history*/, double& stored) {
     stored = 0.0;
+    if (p.friction <= 0.0) return Vec3::Zero();  // before the square root and the division: frictionless decks
     const double speed = c.slip.norm();
-    if (speed <= 0.0 || p.friction <= 0.0) return Vec3::Zero();
-    const double magnitude = std::min(p.friction * normal_force, c.slip_mass * speed / c.dt);
+    if (speed <= 0.0) return Vec3::Zero();
+    const double slip_mass = 1.0 / c.slip_inverse_mass;
+    const double magnitude = std::min(p.friction * normal_force, slip_mass * speed / c.dt);
     return c.slip * (-magnitude / speed);
   }
   static double step_limit(const Model&) { return std::numeric_limits<double>::infinity(); }

@@ -16,7 +16,7 @@ ContactInput sliding(const Vec3& slip) {
   c.radius = 0.5e-3;
   c.contact_radius = std::sqrt(c.radius * c.overlap);
   c.mass = 2e-5;
-  c.slip_mass = 1e-5;
+  c.slip_inverse_mass = 1e5;  // a slip mass of 1e-5
   c.normal = Vec3::UnitZ();
   c.slip = slip;
   c.dt = 1e-7;
