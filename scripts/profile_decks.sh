@@ -50,7 +50,7 @@ for deck in centrifugal_blade figure3_settling figure6a_bare_beam figure6b_one_s
     if [ $have_perf = yes ]; then
       echo "  hottest functions (perf, cpu-clock samples):"
       perf report -i "$out/$deck.perf.data" --no-children --stdio --sort symbol 2> /dev/null |
-        grep -E '^ +[0-9.]+%' | head -8 | sed -E 's/ +/ /g; s/\(.*//' | cut -c1-110 | sed 's/^/   /'
+        grep -E '^ +[0-9.]+%' | head -8 | sed -E 's/ +/ /g; s/\(.*//; s/ - - *$//' | cut -c1-110 | sed 's/^/   /' || true
     fi
     echo '```'
   } >> "$report"

@@ -5,7 +5,19 @@
 
 namespace pdamp {
 
-double sweep_phase(const SweepLoad& s, double t, double& frequency, bool& active) {
+std::vector<double> stepped_dwell_start_phases(const SweepLoad& s) {
+  const int n = std::max(1, s.steps);
+  std::vector<double> start(static_cast<size_t>(n), 0.0);
+  double phase = 0.0;
+  for (int m = 0; m < n; ++m) {
+    start[static_cast<size_t>(m)] = phase;
+    phase += 2.0 * M_PI * stepped_sweep_frequency(s, m) * s.dwell;  // continuous at each step
+  }
+  return start;
+}
+
+double sweep_phase(const SweepLoad& s, double t, double& frequency, bool& active,
+                   const std::vector<double>* dwell_start) {
   active = t >= 0.0 && t < s.duration();
   const double span = s.f2 - s.f1;
   switch (s.mode) {
@@ -15,7 +27,10 @@ double sweep_phase(const SweepLoad& s, double t, double& frequency, bool& active
       const int k = std::clamp(static_cast<int>(std::floor(t / s.dwell)), 0, n - 1);
       auto f_of = [&](int m) { return stepped_sweep_frequency(s, m); };
       double phase = 0.0;
-      for (int m = 0; m < k; ++m) phase += 2.0 * M_PI * f_of(m) * s.dwell;  // continuous at each step
+      if (dwell_start != nullptr && dwell_start->size() == static_cast<size_t>(n))
+        phase = (*dwell_start)[static_cast<size_t>(k)];
+      else
+        for (int m = 0; m < k; ++m) phase += 2.0 * M_PI * f_of(m) * s.dwell;  // continuous at each step
       frequency = f_of(k);
       return phase + 2.0 * M_PI * frequency * (t - k * s.dwell);
     }
@@ -51,7 +66,8 @@ NodeLoads::NodeLoads(const Model& model, const std::vector<int>& structural_ids)
     return it == structural_ids.end() ? -1 : static_cast<int>(it - structural_ids.begin());
   };
   for (const SineLoad& l : model.sine_loads) sines_.push_back({&l, index_of(l.node)});
-  for (const SweepLoad& l : model.sweep_loads) sweeps_.push_back({&l, index_of(l.node)});
+  for (const SweepLoad& l : model.sweep_loads)
+    sweeps_.push_back({{&l, index_of(l.node)}, stepped_dwell_start_phases(l)});
   for (const CurveLoad& l : model.curve_loads) curves_.push_back({&l, index_of(l.node)});
 }
 

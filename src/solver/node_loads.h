@@ -9,8 +9,15 @@
 namespace pdamp {
 
 /// The phase (rad) of a sweep at time t, continuous across frequency changes, and its frequency
-/// (Hz); `active` is false before the sweep starts or after it ends.
-double sweep_phase(const SweepLoad& sweep, double t, double& frequency, bool& active);
+/// (Hz); `active` is false before the sweep starts or after it ends. A stepped sweep's phase at the
+/// start of each dwell comes from `dwell_start` (stepped_dwell_start_phases) when it is given, and is
+/// summed over the earlier dwells otherwise: the same sums, in the same order.
+double sweep_phase(const SweepLoad& sweep, double t, double& frequency, bool& active,
+                   const std::vector<double>* dwell_start = nullptr);
+
+/// A stepped sweep's phase at the start of each of its dwells: the sum of 2 pi f dwell over the
+/// earlier ones (one per step, so that a step costs no loop over the dwells).
+std::vector<double> stepped_dwell_start_phases(const SweepLoad& sweep);
 
 /// Frequency (Hz) of dwell `step` (0 .. NSTEP-1) of a stepped sweep: NSTEP frequencies from F1 to F2,
 /// both included, equally spaced.
@@ -35,7 +42,7 @@ class NodeLoads {
     for (const auto& a : sweeps_) {
       double frequency = 0.0;
       bool active = false;
-      const double phase = sweep_phase(*a.load, t, frequency, active);
+      const double phase = sweep_phase(*a.load, t, frequency, active, &a.dwell_start);
       if (active) apply(a, a.load->amplitude * std::sin(phase), structure, particle_force);
     }
     for (const auto& a : curves_)
@@ -57,7 +64,10 @@ class NodeLoads {
       particle_force(a.load->node, a.load->dof - 1, f);
   }
   std::vector<Applied<SineLoad>> sines_;
-  std::vector<Applied<SweepLoad>> sweeps_;
+  struct AppliedSweep : Applied<SweepLoad> {
+    std::vector<double> dwell_start;  // stepped_dwell_start_phases
+  };
+  std::vector<AppliedSweep> sweeps_;
   std::vector<Applied<CurveLoad>> curves_;
   const Model* model_;
 };

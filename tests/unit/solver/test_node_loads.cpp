@@ -72,6 +72,27 @@ void run_to_end(DeckRun& run) {
 
 }  // namespace
 
+TEST_CASE("stepped sweep: the dwells' start phases, looked up, are the summed ones bit for bit", "[unit][loads]") {
+  const SweepLoad s = sweep(SweepMode::Stepped, 25.0, 30.0, 1.0, 30);
+  const std::vector<double> start = pdamp::stepped_dwell_start_phases(s);
+  REQUIRE(start.size() == 30);
+  for (double t = 0.0; t < 30.0; t += 0.37) {
+    double f_sum = 0.0, f_table = 0.0;
+    bool a_sum = false, a_table = false;
+    const double summed = pdamp::sweep_phase(s, t, f_sum, a_sum);
+    const double looked_up = pdamp::sweep_phase(s, t, f_table, a_table, &start);
+    INFO("t = " << t);
+    CHECK(looked_up == summed);  // exact: the table holds the loop's own partial sums
+    CHECK(f_table == f_sum);
+    CHECK(a_table == a_sum);
+  }
+  // A table of another sweep's size is not used.
+  const std::vector<double> wrong(3, 1.0);
+  double f = 0.0;
+  bool active = false;
+  CHECK(pdamp::sweep_phase(s, 12.5, f, active, &wrong) == phase_of(s, 12.5));
+}
+
 TEST_CASE("stepped sweep: NSTEP equal frequency steps F1..F2, up and down, phase continuous", "[unit][loads]") {
   for (const auto& [f1, f2] : {std::pair<double, double>{20.0, 200.0}, std::pair<double, double>{200.0, 20.0}}) {
     const int n = 7;
