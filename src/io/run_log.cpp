@@ -54,7 +54,8 @@ void RunLog::performance(const RunView& run, double wall_seconds) {
   out_ << "  particle-steps per second: "
        << format_significant(wall_seconds > 0 ? particle_steps / wall_seconds : 0.0, 4) << "\n";
   out_ << "  neighbour-list builds: " << run.neighbour_builds() << "\n";
-  out_ << "  contacts at the end: " << run.active_contacts() << "\n";
+  out_ << "  contacts at the end: " << run.active_contacts() << " (listed: " << run.listed_pairs() << " pairs, "
+       << run.listed_walls() << " particle-wall)\n";
   out_ << "  time per phase:\n";
   const double total = std::max(run.timer().total(), 1e-300);
   for (int k = 0; k < static_cast<int>(Phase::Count); ++k) {

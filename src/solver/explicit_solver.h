@@ -70,6 +70,8 @@ class ExplicitSolver final : public RunView {
   PhaseTimer& timer() { return timer_; }
   long long neighbour_builds() const override { return lists_.builds(); }
   size_t active_contacts() const override { return store_.active(); }
+  size_t listed_pairs() const override { return lists_.pairs.size(); }
+  size_t listed_walls() const override { return lists_.walls.size(); }
   const std::string& law_description() const { return laws_.description; }
   const ContactLaws& laws() const { return laws_; }
   double skin() const { return skin_; }

@@ -31,6 +31,9 @@ class RunView {
   virtual const PhaseTimer& timer() const = 0;
   virtual long long neighbour_builds() const = 0;
   virtual size_t active_contacts() const = 0;
+  /// Entries of the neighbour lists now: particle pairs and particle-wall candidates.
+  virtual size_t listed_pairs() const = 0;
+  virtual size_t listed_walls() const = 0;
   /// The complete dynamic state, for a restart file.
   virtual SolverState save_state() const = 0;
   /// Index of the particle on node `id`, or -1.
