@@ -235,23 +235,27 @@ struct ForceKernel {
                                      const ContactContext& ctx, ContactWork& work, ContactWatch& watch) {
     BlockWork block;
     int block_id = -1;
-    std::vector<WallContact>& geometry = wall_geometry_buffer();
-    for (size_t first = 0; first < list.size();) {
-      const size_t last = particle_end(list, first);
-      if (block_of(list[first].i) != block_id) {
-        block.add_to(work.pw_normal, work.pw_tangential);
-        block = BlockWork{};
-        block.used = true;
-        block_id = block_of(list[first].i);
+    auto next_block = [&](int i) {
+      if (block_of(i) == block_id) return;
+      block.add_to(work.pw_normal, work.pw_tangential);
+      block = BlockWork{};
+      block.used = true;
+      block_id = block_of(i);
+    };
+    if (!ctx.has_facets) {  // boxes and cylinders: every contact stands on its own
+      for (WallEntry& e : list) {
+        next_block(e.i);
+        serial_wall(p, e, entry_geometry(p, e, ctx), store, ctx, block, watch);
       }
-      if (ctx.has_facets) {
+    } else {  // a particle's facets together: their duplicates are resolved first
+      std::vector<WallContact>& geometry = wall_geometry_buffer();
+      for (size_t first = 0; first < list.size();) {
+        const size_t last = particle_end(list, first);
+        next_block(list[first].i);
         wall_geometry(p, list, first, last, ctx, geometry);
         for (size_t q = first; q < last; ++q) serial_wall(p, list[q], geometry[q - first], store, ctx, block, watch);
-      } else {  // boxes and cylinders: every contact stands on its own
-        for (size_t q = first; q < last; ++q)
-          serial_wall(p, list[q], entry_geometry(p, list[q], ctx), store, ctx, block, watch);
+        first = last;
       }
-      first = last;
     }
     block.add_to(work.pw_normal, work.pw_tangential);
   }

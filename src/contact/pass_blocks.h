@@ -8,7 +8,10 @@ namespace pdamp {
 
 constexpr int kBlockParticles = 16;
 
-inline int block_of(int particle) { return particle / kBlockParticles; }
+/// The block of particle index `particle` (>= 0; unsigned: a shift, no sign fix-up in the hot loop).
+inline int block_of(int particle) {
+  return static_cast<int>(static_cast<unsigned>(particle) / static_cast<unsigned>(kBlockParticles));
+}
 
 /// The work absorbed in one block's contacts (a negative sum, as the ledger books it).
 struct BlockWork {
