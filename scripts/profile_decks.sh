@@ -27,7 +27,9 @@ if command -v perf > /dev/null && perf record -e cpu-clock -o /dev/null true > /
 {
   echo "# Per-phase profile of the paper decks"
   echo
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), $(git rev-parse --short HEAD 2>/dev/null || echo '?'), $("$pdamp" --version 2>&1 | head -1),"
+  # The commit is the source tree's the binary was built from, when it lies in a git work tree.
+  commit=$(git -C "$(dirname "$pdamp")" rev-parse --short HEAD 2>/dev/null || echo '?')
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), $pdamp (commit $commit), $("$pdamp" --version 2>&1 | head -1),"
   echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), perf: $have_perf"
 } > "$report"
 

@@ -54,6 +54,9 @@ $   history.csv: node 1 (tip; 1.rz the spheres' force on the cavity) and spheres
 $     every 8.33e-4 s; energy.csv every 0.01 s (e_pp_*, e_pw_*: dissipation by mechanism).
 $   build/pdamp run input_decks/paper/figure6c_64_spheres.k -o /tmp/fig6c
 $   a short check: -D F1=26.6 -D F2=27.4 -D NSTEP=3 -D DWELL=0.5 (1.5 s simulated, 1-2 min)
+$   faster: -D SFS=0.1 -D DTADAPT=1 (stiffness scaled, step from the measured speeds) played both
+$     sweeps in 7.4 min instead of 30 (scripts/studies/figure6c_sweeps.sh; every dwell within the
+$     runs' scatter of the default's, docs/studies.md 2.1)
 $ ---------------------------------------------------------------------------------------------
 *UNITS
 in, lbf-s^2/in, s
