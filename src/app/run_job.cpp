@@ -90,7 +90,8 @@ std::string threads_account(const RunRequest& request, const ExplicitSolver& sol
   return text + "; particle loops on " + std::to_string(solver.loop_threads()) + " (threaded from " +
          std::to_string(kThreadedLoopsFromParticles) + " particles), contact pass on " +
          std::to_string(solver.contact_threads()) + " at the first list build (threaded from " +
-         std::to_string(kThreadedContactsFromEntries) + " list entries, chosen again at each build)" + same;
+         std::to_string(kThreadedContactsFromEntries) + " list entries or " +
+         std::to_string(kThreadedContactsFromTouching) + " touching pairs, chosen again at each build)" + same;
 }
 
 /// DTADAPT 1: each change of the step since the last call, in the log (the first kLoggedChanges).

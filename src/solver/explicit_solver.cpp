@@ -194,7 +194,17 @@ void ExplicitSolver::set_step(double dt) {
 
 void ExplicitSolver::choose_contact_threads() {
   const size_t entries = lists_.pairs.size() + lists_.walls.size();
-  contact_threads_ = thread_every_phase_ || entries >= kThreadedContactsFromEntries ? threads_ : 1;
+  // Touching pairs are where the pass's work is (a dense bed of 1 000 has 2 300 in 5 000 entries;
+  // a settling one of 1 000, almost none): count them only when the entries alone do not decide.
+  size_t touching = 0;
+  if (threads_ > 1 && entries < kThreadedContactsFromEntries)
+    for (const PairEntry& e : lists_.pairs) {
+      const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
+      const double reach = particles_.radius[i] + particles_.radius[j];
+      touching += (particles_.x[j] - particles_.x[i]).squaredNorm() < reach * reach ? 1 : 0;
+    }
+  const bool enough = entries >= kThreadedContactsFromEntries || touching >= kThreadedContactsFromTouching;
+  contact_threads_ = thread_every_phase_ || enough ? threads_ : 1;
   if (threads_ > 1) pass_buffers_.index(lists_, particles_.size());
 }
 

@@ -27,8 +27,9 @@ constexpr double kOverlapLimit = 0.05;
 /// Each phase runs on the threads asked only when it has enough work: below these sizes the
 /// threads' start and merge cost more than they save (measured, docs/benchmarks.md). The results
 /// are the same bits either way.
-constexpr size_t kThreadedLoopsFromParticles = 4000;   ///< integration and force clearing
-constexpr size_t kThreadedContactsFromEntries = 8000;  ///< the contact pass: pair and wall list entries
+constexpr size_t kThreadedLoopsFromParticles = 4000;    ///< integration and force clearing
+constexpr size_t kThreadedContactsFromEntries = 8000;   ///< the contact pass: pair and wall list entries,
+constexpr size_t kThreadedContactsFromTouching = 1000;  ///< or pairs touching at the list build
 
 /// The threads a run may use.
 struct ThreadPlan {
