@@ -13,6 +13,7 @@
 #include "core/text.h"
 #include "deck/deck_reader.h"
 #include "model/model_summary.h"
+#include "solver/time_step.h"
 #include "viz/render.h"
 
 #ifndef PDAMP_VERSION
@@ -73,6 +74,9 @@ int check(const CommandLine& cl) {
   const Model model = read_deck(cl.positional[0], options);
   const ContactLaws laws = select_contact_laws(model);  // validates what each law needs
   write_model_summary(model, laws.summary, std::cout);
+  const TimeStepChoice step = choose_time_step(model);  // refuses DTADAPT with DTINIT, as run does
+  std::cout << "Time step: " << step.explanation << " (governed by the " << step.governs << ")\n";
+  for (const std::string& w : step.warnings) std::cout << "Warning: " << w << "\n";
   std::cout << "Deck OK\n";
   return 0;
 }

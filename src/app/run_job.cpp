@@ -4,6 +4,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -124,6 +125,10 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
   for (const std::string& name : solver.laws().slot_names) slots += (slots.empty() ? "" : ", ") + name;
   log.line("Contact laws: " + solver.law_description() + "; history per contact: " + slots);
   log.line("Time step: " + step.explanation + " (governed by the " + step.governs + ")");
+  for (const std::string& w : step.warnings) {
+    log.line("Warning: " + w);
+    std::cerr << "pdamp: warning: " << w << "\n";
+  }
   if (solver.adaptive_step())
     log.line(
         "Adaptive step (DTADAPT 1): chosen again at each neighbour-list build from the measured impact speed x "

@@ -86,6 +86,7 @@ double estimate_impact_speed(const Model& m) {
 struct TimeScales {
   double rayleigh = INFINITY;    ///< Rayleigh wave across the smallest sphere of each material
   double contact = INFINITY;     ///< the normal law's shortest impact at the impact speed
+  std::string contact_between;   ///< which contact that is, for messages
   double structure = INFINITY;   ///< period of the stiffest spring-mass pair
   double tangential = INFINITY;  ///< the tangential law's own limit (viscous friction, TMODEL 2)
 };
@@ -104,11 +105,18 @@ TimeScales time_scales(const Model& m, double impact_speed) {
     const int a = table.index_of(mat.id);
     // Against an equal sphere, and against each wall material.
     const MaterialPair& pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)];
-    t.contact = std::min(t.contact, laws.contact_time(mass / 2, p.radius / 2, pp, impact_speed));
+    const std::string sphere =
+        "two spheres of part " + std::to_string(p.part) + " (radius " + format_significant(p.radius) + ")";
+    auto shortest = [&](double time, const std::string& between) {
+      if (time < t.contact) t.contact = time, t.contact_between = between;
+    };
+    shortest(laws.contact_time(mass / 2, p.radius / 2, pp, impact_speed), sphere);
     for (const Cavity& cav : m.cavities) {
       const int w = table.index_of(m.part(cav.wall_part)->material);
       const MaterialPair& pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)];
-      t.contact = std::min(t.contact, laws.contact_time(mass, p.radius, pw, impact_speed));
+      shortest(laws.contact_time(mass, p.radius, pw, impact_speed),
+               "a sphere of part " + std::to_string(p.part) + " (radius " + format_significant(p.radius) +
+                   ") and the wall of cavity " + std::to_string(cav.id));
     }
   }
   for (const SpringElement& s : m.springs) {
@@ -191,6 +199,21 @@ TimeStepChoice choose_time_step(const Model& m) {
     automatic_step(m, t, c);
   }
   c.explanation = explain(m, t, c);
+  const double steps_per_contact = t.contact / c.dt;
+  if (std::isfinite(t.contact) && steps_per_contact < kFewestStepsPerContact) {
+    TimeStepChoice automatic;
+    automatic_step(m, t, automatic);
+    std::ostringstream w;
+    w << "the contact between " << t.contact_between << " lasts " << format_significant(t.contact)
+      << " at impact speed " << format_significant(c.impact_speed)
+      << (c.speed_estimated ? " (estimated; VMAX in *CONTROL_PARTICLE sets it)" : " (VMAX)") << ", only "
+      << format_significant(steps_per_contact, 3) << " steps of " << format_significant(c.dt)
+      << (c.governs == "DTINIT" ? " (DTINIT)" : " (TSSFAC x the automatic step)") << "; at least "
+      << kFewestStepsPerContact << " steps need a step of " << format_significant(t.contact / kFewestStepsPerContact)
+      << " or less (the automatic step at TSSFAC 1: " << format_significant(automatic.dt / m.controls.time_step_scale)
+      << ")";
+    c.warnings.push_back(w.str());
+  }
   return c;
 }
 

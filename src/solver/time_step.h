@@ -17,11 +17,16 @@ struct TimeStepChoice {
   bool speed_estimated = false;  ///< VMAX was 0 and the speed was estimated
   std::string governs;  ///< "DTINIT", "Rayleigh time", "contact time", "structure", "viscous friction" or "end time"
   std::string explanation;  ///< one line for the log
+  /// Steps that resolve the shortest contact too coarsely (DTINIT, or TSSFAC above 2.5): one
+  /// sentence each, naming the contact and the step that would do; `check` and `run` print them.
+  std::vector<std::string> warnings;
 };
 
 /// Fractions of the characteristic times a step may take (docs/theory.md).
 constexpr double kRayleighFraction = 0.2;
 constexpr double kStepsPerContact = 50.0;
+/// Fewer steps than this across the shortest contact draw a warning (a Hertz impact overshoots).
+constexpr double kFewestStepsPerContact = 20.0;
 
 /// Throws InputError when DTADAPT 1 comes with a fixed DTINIT.
 TimeStepChoice choose_time_step(const Model& model);

@@ -92,6 +92,17 @@ TEST_CASE("cli errors: a sound deck checks out and writes nothing (the harness w
   CHECK(box.written().empty());
 }
 
+TEST_CASE("cli: check warns of a DTINIT that crosses a contact in too few steps, and still passes", "[app][cli]") {
+  const Sandbox box({"dtinit_coarse.k"});
+  const Result r = box.run("check dtinit_coarse.k");
+  INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains("Warning: the contact between a sphere of part 2"));
+  CHECK_THAT(r.out, Contains("(DTINIT); at least 20 steps need a step of"));
+  CHECK_THAT(r.out, Contains("Deck OK"));
+  CHECK(box.written().empty());
+}
+
 TEST_CASE("cli errors: an unknown keyword exits 2 with its location", "[app][cli][errors]") {
   expect_bad_deck({"unknown_keyword_nodes.k"}, "check unknown_keyword_nodes.k",
                   "unknown_keyword_nodes.k:4: *NODES: unknown keyword (did you mean *NODE?)");
