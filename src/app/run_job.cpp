@@ -67,7 +67,11 @@ std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const st
   if (restart->fingerprint != fingerprint)
     throw InputError("--restart " + request.restart +
                      ": written for a different model (particles, nodes, time step or output requests differ)");
-  solver.restore_state(restart->solver);
+  try {
+    solver.restore_state(restart->solver);
+  } catch (const RunError& e) {  // a file that does not fit this model is bad input: nothing is written
+    throw InputError("--restart " + request.restart + ": " + e.what());
+  }
   return restart;
 }
 

@@ -96,6 +96,50 @@ TEST_CASE("restart: a restart file from another deck is refused", "[restart][io]
   CHECK(bad.status == 2);
 }
 
+TEST_CASE("restart: a file whose history slots or indices do not fit is refused with exit 2, nothing written",
+          "[restart][io]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck());
+  // To 0.024: the spheres touch, so the lists hold history slots.
+  REQUIRE(run_pdamp("run " + deck + " -o " + (dir.path() / "a").string() + " -D T_END=0.024", dir.path()).status == 0);
+  const fs::path good = dir.path() / "a" / "restart_000005.h5";
+  const pdamp::RestartData saved = pdamp::read_restart(good.string());
+  // A touching wall contact (the spheres rest on the floor by now).
+  auto touching = std::find_if(saved.solver.lists.walls.begin(), saved.solver.lists.walls.end(),
+                               [](const pdamp::WallEntry& e) { return e.slot >= 0; });
+  REQUIRE(touching != saved.solver.lists.walls.end());
+  const size_t q = static_cast<size_t>(touching - saved.solver.lists.walls.begin());
+  REQUIRE(!saved.solver.lists.pairs.empty());
+  const size_t slots = saved.solver.store.data.size() / static_cast<size_t>(saved.solver.store.stride);
+
+  auto refused = [&](const pdamp::RestartData& bad, const std::string& name, const std::string& says) {
+    const fs::path file = dir.path() / (name + ".h5");
+    pdamp::write_restart(file.string(), bad);
+    const fs::path out = dir.path() / ("out_" + name);
+    const auto r = run_pdamp("run " + deck + " -o " + out.string() + " --restart " + file.string(), dir.path());
+    INFO(name << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains(says));
+    CHECK_FALSE(fs::exists(out));
+  };
+  pdamp::RestartData past_end = saved;
+  past_end.solver.lists.walls[q].slot = static_cast<int>(slots);      // one past the store's last slot
+  refused(past_end, "past_end", "history slot that does not exist");  // the reader's own check
+  pdamp::RestartData twice = saved;
+  twice.solver.lists.pairs.front().slot = touching->slot;  // a slot that a wall contact holds already
+  ++twice.solver.store.active;
+  refused(twice, "twice", "taken twice");
+  pdamp::RestartData count = saved;
+  ++count.solver.store.active;
+  refused(count, "count", "active contacts");
+  pdamp::RestartData material = saved;
+  material.solver.particles.material[0] = 7;
+  refused(material, "material", "material index 7");
+  // The file itself, untouched, still continues.
+  CHECK(run_pdamp("run " + deck + " -o " + (dir.path() / "a").string() + " --restart " + good.string(), dir.path())
+            .status == 0);
+}
+
 namespace {
 
 // The shaken deck with frames and results.h5 as well, long enough (T_END) that a signal lands mid-run.

@@ -36,7 +36,8 @@ TEST_CASE("time step: a DTINIT or TSSFAC that gives a contact fewer than 20 step
     REQUIRE(coarse.warnings.size() == 1);
     const std::string& w = coarse.warnings[0];
     INFO(w);
-    CHECK(w.find("a sphere of part 1 (radius 0.001) and the wall of cavity 1") != std::string::npos);  // the rigid wall: stiffer
+    CHECK(w.find("a sphere of part 1 (radius 0.001) and the wall of cavity 1") !=
+          std::string::npos);  // the rigid wall: stiffer
     CHECK(w.find("only 10 steps") != std::string::npos);
     CHECK(w.find("(DTINIT)") != std::string::npos);
     CHECK(w.find("need a step of " + pdamp::format_significant(contact / 20) + " or less") != std::string::npos);
