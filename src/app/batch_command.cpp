@@ -141,6 +141,8 @@ std::optional<Batch> checked_batch(const BatchArguments& a, const BatchRanks& ra
 /// not create it; false on the others.
 bool output_folder_ready(const std::string& out_dir, const BatchRanks& ranks) {
   std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    throw InputError("the output folder " + out_dir + " is a file, not a folder (give -o a folder)");
   fs::create_directories(out_dir, ec);
   const bool made = fs::is_directory(out_dir);
   if (ranks.all(made)) return true;

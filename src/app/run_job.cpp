@@ -194,6 +194,8 @@ RunOutcome run_job(const RunRequest& request) {
   outcome.out_dir = request.out_dir.empty() ? default_output_dir(request.deck) : request.out_dir;
   const std::string& out_dir = outcome.out_dir;
   std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    throw InputError("the output folder " + out_dir + " is a file, not a folder (give -o a folder)");
   fs::create_directories(out_dir, ec);
   if (ec) throw RunError("cannot create the output folder " + out_dir + ": " + ec.message());
   RunLog log(out_dir + "/pdamp.log", restart != nullptr);

@@ -103,6 +103,21 @@ TEST_CASE("cli: check warns of a DTINIT that crosses a contact in too few steps,
   CHECK(box.written().empty());
 }
 
+TEST_CASE("cli errors: -o naming a file is a bad argument (exit 2), the file untouched", "[app][cli][errors]") {
+  const Sandbox box({"parameters_valid.k", "parameters_valid_table.csv"});
+  for (const std::string command : {"run", "batch"}) {
+    const std::string args = command == "run"
+                                 ? "run parameters_valid.k -o parameters_valid.k"
+                                 : "batch parameters_valid.k --table parameters_valid_table.csv -o parameters_valid.k";
+    const Result r = box.run(args);
+    INFO("pdamp " << args << "\nstdout:\n" << r.out << "\nstderr:\n" << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("is a file, not a folder"));
+    CHECK(box.written().empty());
+    CHECK(box.removed().empty());
+  }
+}
+
 TEST_CASE("cli errors: an unknown keyword exits 2 with its location", "[app][cli][errors]") {
   expect_bad_deck({"unknown_keyword_nodes.k"}, "check unknown_keyword_nodes.k",
                   "unknown_keyword_nodes.k:4: *NODES: unknown keyword (did you mean *NODE?)");
