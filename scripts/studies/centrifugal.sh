@@ -2,12 +2,12 @@
 # The centrifugal study (docs/studies.md): the blade-tip damper of input_decks/paper/
 # centrifugal_blade.k at centrifugal loads from 400 to 75 000 g, each at out-of-plane
 # disturbances of 50, 100 and 200 g; the energy the particles dissipate over the second half of
-# each run (25 disturbance cycles, past the start-up), against the load. Outputs in build/studies/centrifugal/, figures copied to
+# each run (25 disturbance cycles, past the start-up), against the load. Outputs in $PDAMP_RUNS/studies/centrifugal/, figures copied to
 # docs/figures/. JOBS (default 2) runs at once.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
-out=build/studies/centrifugal
+out=${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/centrifugal
 figures=docs/figures
 mkdir -p "$figures"
 build/pdamp batch input_decks/paper/centrifugal_blade.k --table input_decks/studies/centrifugal/levels.csv -o "$out" -j "${JOBS:-2}"

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The Figure 3 study (docs/studies.md): 64 spheres of 0.0625 in settling under gravity in the
 # Table 1 cavity, 21 frames (t = 0 to 0.4 s) rendered headless; the kinetic energy's fall from
-# energy.csv. Outputs in build/studies/figure3/, figures copied to docs/figures/.
+# energy.csv. Outputs in $PDAMP_RUNS/studies/figure3/, figures copied to docs/figures/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
-out=build/studies/figure3
+out=${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/figure3
 figures=docs/figures
 mkdir -p "$figures"
 build/pdamp run input_decks/paper/figure3_settling.k -o "$out"

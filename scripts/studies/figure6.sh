@@ -2,12 +2,12 @@
 # The Figure 6 study (docs/studies.md): the beam's tip response through its first mode for the
 # four configurations of the paper's Figure 6 - (a) bare beam, (b) one 0.25 in sphere, (c) 64
 # spheres of 0.0625 in, (d) the particles' mass lumped on - each swept up and down in frequency,
-# (b) and (c) also with friction (MU 0.3) and without. Outputs in build/studies/figure6/, figures
+# (b) and (c) also with friction (MU 0.3) and without. Outputs in $PDAMP_RUNS/studies/figure6/, figures
 # copied to docs/figures/. JOBS (default 2) runs at once; SKIP_RUNS=1 analyses the runs already there.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
-out=build/studies/figure6
+out=${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/figure6
 figures=docs/figures
 mkdir -p "$figures"
 tables=input_decks/studies/figure6

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The Figure 6(c) study as the deck ships it (30 dwells of 1 s, 25 -> 30 Hz), swept up and down at
 # once on two cores (pdamp batch -j 2), then `pdamp frf` of both (docs/studies.md, benchmarks.md).
-#   scripts/studies/figure6c_sweeps.sh [OUTDIR]     default: build/studies/figure6c_sweeps
+#   scripts/studies/figure6c_sweeps.sh [OUTDIR]     default: $PDAMP_RUNS/studies/figure6c_sweeps
 # SFS (default 0.1) and DTADAPT (default 1) are the deck's stiffness scaling and adaptive step: the
 # settings that bring the two sweeps under 10 minutes on 2 cores; SFS=1 DTADAPT=0 is the reference
 # (about 30 minutes). REF=DIR compares each dwell's amplitude with an earlier run's DIR/{up,down}.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-out=${1:-build/studies/figure6c_sweeps}
+out=${1:-${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/figure6c_sweeps}
 sfs=${SFS:-0.1}
 adapt=${DTADAPT:-1}
 mkdir -p "$out"

@@ -2,12 +2,12 @@
 # The Table 1 ring-down study (docs/studies.md): each of the paper's eight configurations held at
 # U0 = 0.2 cm for 0.3 s while the spheres settle, then released (input_decks/studies/table1/
 # configs.csv), then zeta of the whole decay and zeta against amplitude (dB re 1 g, the
-# paper's Figure 12) from the tip's displacement (amplitudes as the mode's acceleration, w^2 |u|). Outputs in build/studies/table1/, figures copied
+# paper's Figure 12) from the tip's displacement (amplitudes as the mode's acceleration, w^2 |u|). Outputs in $PDAMP_RUNS/studies/table1/, figures copied
 # to docs/figures/. JOBS (default 2) rows run at once; SKIP_RUNS=1 analyses the runs already there.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
-out=build/studies/table1
+out=${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/table1
 figures=docs/figures
 mkdir -p "$figures"
 [ "${SKIP_RUNS:-0}" = 1 ] || build/pdamp batch input_decks/table1/table1.k --table input_decks/studies/table1/configs.csv -o "$out" -j "${JOBS:-2}"

@@ -2,12 +2,12 @@
 # The temperature study (docs/studies.md): the ring-down of a host with eight epoxy spheres
 # (Maxwell-3 properties from *MAT_ADD_TEMPERATURE_CURVES, Tg 120 degC) at the temperatures of
 # input_decks/studies/temperature/temperatures.csv; zeta (Hilbert ring-down of the host) and the
-# energy dissipated by mechanism against T. Outputs in build/studies/temperature/, figures copied
+# energy dissipated by mechanism against T. Outputs in $PDAMP_RUNS/studies/temperature/, figures copied
 # to docs/figures/. JOBS (default 2) runs at once.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 scripts/setup.sh > /dev/null
-out=build/studies/temperature
+out=${PDAMP_RUNS:-${HOME:-/tmp}/pdamp_runs}/studies/temperature
 figures=docs/figures
 mkdir -p "$figures"
 build/pdamp batch input_decks/studies/temperature/ring_down_vs_temperature.k \
