@@ -105,18 +105,20 @@ TimeScales time_scales(const Model& m, double impact_speed) {
     const int a = table.index_of(mat.id);
     // Against an equal sphere, and against each wall material.
     const MaterialPair& pp = table.particle_particle[static_cast<size_t>(a * table.count() + a)];
-    const std::string sphere =
-        "two spheres of part " + std::to_string(p.part) + " (radius " + format_significant(p.radius) + ")";
-    auto shortest = [&](double time, const std::string& between) {
-      if (time < t.contact) t.contact = time, t.contact_between = between;
+    // The contact's name is written only when it is the shortest so far (a million spheres of one
+    // size name it once).
+    auto shortest = [&](double time, const Cavity* wall_of) {
+      if (!(time < t.contact)) return;
+      t.contact = time;
+      const std::string size = " of part " + std::to_string(p.part) + " (radius " + format_significant(p.radius) + ")";
+      t.contact_between =
+          wall_of ? "a sphere" + size + " and the wall of cavity " + std::to_string(wall_of->id) : "two spheres" + size;
     };
-    shortest(laws.contact_time(mass / 2, p.radius / 2, pp, impact_speed), sphere);
+    shortest(laws.contact_time(mass / 2, p.radius / 2, pp, impact_speed), nullptr);
     for (const Cavity& cav : m.cavities) {
       const int w = table.index_of(m.part(cav.wall_part)->material);
       const MaterialPair& pw = table.particle_wall[static_cast<size_t>(a * table.count() + w)];
-      shortest(laws.contact_time(mass, p.radius, pw, impact_speed),
-               "a sphere of part " + std::to_string(p.part) + " (radius " + format_significant(p.radius) +
-                   ") and the wall of cavity " + std::to_string(cav.id));
+      shortest(laws.contact_time(mass, p.radius, pw, impact_speed), &cav);
     }
   }
   for (const SpringElement& s : m.springs) {
