@@ -257,6 +257,36 @@ void hash_value(std::uint64_t& h, const T& v) {
   hash_bytes(h, &v, sizeof v);
 }
 
+// Every history slot a contact or the free list names exists and is named once, and the store's
+// active count is the contacts': a slot read past the store's end, or shared by two contacts, would
+// be a silently wrong value.
+void check_history_slots(const SolverState& s, const std::string& path) {
+  const ContactStoreState& h = s.store;
+  if (h.stride < 1 || h.data.size() % static_cast<size_t>(h.stride) != 0)
+    throw InputError("--restart " + path + ": the contact history holds " + std::to_string(h.data.size()) +
+                     " values, not a whole number of slots of " + std::to_string(h.stride));
+  const size_t slots = h.data.size() / static_cast<size_t>(h.stride);
+  std::vector<char> taken(slots, 0);
+  long long listed = 0;
+  auto take = [&](int slot, bool from_free) {
+    if (slot < 0 || static_cast<size_t>(slot) >= slots)
+      throw InputError("--restart " + path +
+                       (from_free ? ": a free history slot that does not exist"
+                                  : ": a contact names a history slot that does not exist"));
+    if (taken[static_cast<size_t>(slot)])
+      throw InputError("--restart " + path + ": history slot " + std::to_string(slot) + " taken twice");
+    taken[static_cast<size_t>(slot)] = 1;
+  };
+  for (const PairEntry& e : s.lists.pairs)
+    if (e.slot != -1) take(e.slot, false), ++listed;
+  for (const WallEntry& e : s.lists.walls)
+    if (e.slot != -1) take(e.slot, false), ++listed;
+  for (int f : h.free) take(f, true);
+  if (listed != h.active)
+    throw InputError("--restart " + path + ": the store counts " + std::to_string(h.active) +
+                     " active contacts, the lists " + std::to_string(listed));
+}
+
 }  // namespace
 
 std::string model_fingerprint(const Model& model, double dt) {
@@ -342,16 +372,7 @@ RestartData read_restart(const std::string& path) {
   in.state("structure", s.structure);
   in.state("lists", s.lists);
   in.state("store", s.store);
-  const long long slots = s.store.stride > 0 ? static_cast<long long>(s.store.data.size()) / s.store.stride : 0;
-  auto bad_slot = [&](int slot) { return slot < -1 || slot >= slots; };
-  for (const PairEntry& e : s.lists.pairs)
-    if (bad_slot(e.slot))
-      throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
-  for (const WallEntry& e : s.lists.walls)
-    if (bad_slot(e.slot))
-      throw InputError("--restart " + path + ": a contact names a history slot that does not exist");
-  for (int f : s.store.free)
-    if (f < 0 || f >= slots) throw InputError("--restart " + path + ": a free history slot that does not exist");
+  check_history_slots(s, path);
 
   const std::vector<long long> counts = in.ints("schedule/count");
   const std::vector<double> last = in.doubles("schedule/last_time");

@@ -205,7 +205,8 @@ void ExplicitSolver::choose_contact_threads() {
     }
   const bool enough = entries >= kThreadedContactsFromEntries || touching >= kThreadedContactsFromTouching;
   contact_threads_ = thread_every_phase_ || enough ? threads_ : 1;
-  if (threads_ > 1) pass_buffers_.index(lists_, particles_.size());
+  // The threaded pass and the threaded particle loops (their runs) read the index; nothing else.
+  if (contact_threads_ > 1 || loop_threads_ > 1) pass_buffers_.index(lists_, particles_.size());
 }
 
 void ExplicitSolver::compute_forces(double dt_for_work) {

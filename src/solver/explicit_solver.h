@@ -104,8 +104,6 @@ class ExplicitSolver final : public RunView {
   void set_step(double dt);
   /// The contact pass's threads for the lists just built (or restored), its buffers indexed.
   void choose_contact_threads();
-  /// Restart: throws RunError unless the saved lists' history slots fit the saved store.
-  void check_histories(const SolverState& s) const;
   void update_cavities();
   void check_failures() const;
 

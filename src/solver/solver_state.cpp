@@ -54,32 +54,6 @@ void Structure::restore_state(const StructureState& s) {
   energy_.external = s.external;
 }
 
-void ExplicitSolver::check_histories(const SolverState& s) const {
-  // Every listed contact's slot inside the store, none twice and none also free: a slot read past
-  // the store's end would be a silent wrong value, not an error.
-  const ContactStoreState& h = s.store;
-  if (h.stride != laws_.stride || h.data.size() % static_cast<size_t>(laws_.stride) != 0)
-    throw RunError("restart: the contact history has " + std::to_string(h.stride) + " values per contact and " +
-                   std::to_string(h.data.size()) + " in all; this model's laws keep " + std::to_string(laws_.stride));
-  const size_t slots = h.data.size() / static_cast<size_t>(laws_.stride);
-  std::vector<char> taken(slots, 0);
-  long long used = 0;
-  auto take = [&](int slot, const char* what) {
-    if (slot == -1) return;
-    if (slot < -1 || static_cast<size_t>(slot) >= slots || taken[static_cast<size_t>(slot)])
-      throw RunError(std::string("restart: ") + what + " history slot " + std::to_string(slot) +
-                     " is outside the store's " + std::to_string(slots) + " slots or taken twice");
-    taken[static_cast<size_t>(slot)] = 1;
-    ++used;
-  };
-  for (const PairEntry& e : s.lists.pairs) take(e.slot, "a pair's");
-  for (const WallEntry& e : s.lists.walls) take(e.slot, "a wall contact's");
-  for (int slot : h.free) take(slot < 0 ? -2 : slot, "a free");
-  if (used - static_cast<long long>(h.free.size()) != h.active)
-    throw RunError("restart: the store counts " + std::to_string(h.active) + " active contacts, the lists " +
-                   std::to_string(used - static_cast<long long>(h.free.size())));
-}
-
 SolverState ExplicitSolver::save_state() const {
   SolverState s;
   s.time = time_;
@@ -114,7 +88,6 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   for (const WallEntry& e : s.lists.walls)
     if (e.i < 0 || static_cast<size_t>(e.i) >= n || e.wall < 0 || static_cast<size_t>(e.wall) >= walls_.size())
       throw RunError("restart: a wall contact names a particle or wall that does not exist");
-  check_histories(s);
   for (size_t k = 0; k < n; ++k)
     if (s.particles.material[k] < 0 || s.particles.material[k] >= materials_.count() || s.particles.cavity[k] < 0 ||
         static_cast<size_t>(s.particles.cavity[k]) >= cavity_offset_.size())
