@@ -12,6 +12,9 @@ build/pdamp run input_decks/paper/figure3_settling.k -o "$out"
 build/pdamp render "$out" --size 960x720
 for k in 000000 000002 000005 000020; do cp "$out/render/frame_$k.png" "$figures/figure3_frame_$k.png"; done
 # The spheres start at rest: the first row's kinetic energy is 0, which a log axis cannot show.
-awk -F, 'NR == 1 || $2 > 0' "$out/energy.csv" > "$out/energy_moving.csv"
-build/pdamp plot "$out/energy_moving.csv" --x t --y ke_particles --log-y --title "Figure 3: 64 spheres settling" \
+# The filtered copy lives outside the run folder, which holds pdamp's files only.
+moving=$(mktemp --suffix=.csv)
+trap 'rm -f "$moving"' EXIT
+awk -F, 'NR == 1 || $2 > 0' "$out/energy.csv" > "$moving"
+build/pdamp plot "$moving" --x t --y ke_particles --log-y --title "Figure 3: 64 spheres settling" \
   --x-label "time (s)" --y-label "particle kinetic energy (lbf in)" -o "$figures/figure3_kinetic_energy.png"

@@ -19,6 +19,7 @@
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "io/output_folder.h"
 #include "io/whole_file.h"
 
 namespace pdamp {
@@ -42,13 +43,14 @@ int parse_jobs(const CommandLine& cl) {
 
 // One row, start to end; never throws (what went wrong goes into the result).
 void run_row(const std::string& deck, const BatchTable& table, std::size_t k, const BatchRowFacts& facts,
-             const std::vector<int>& nodes, const std::string& out_dir, BatchRowResult& r) {
+             const std::vector<int>& nodes, const std::string& out_dir, bool force, BatchRowResult& r) {
   const BatchRow& row = table.rows[k];
   RunRequest request;
   request.deck = deck;
   request.out_dir = out_dir + "/" + row.folder;
   request.overrides = row.overrides(table.parameters);
   request.terminal = false;
+  request.force = force;
   const auto start = std::chrono::steady_clock::now();
   try {
     const RunOutcome outcome = run_job(request);
@@ -89,10 +91,11 @@ std::string row_label(const BatchTable& table, std::size_t k) {
 struct BatchArguments {
   std::string deck, table, out_dir;
   int jobs = 1;
+  bool force = false;  ///< --force, for the batch's folder and every row's
 };
 
 BatchArguments parse_batch_arguments(const CommandLine& cl) {
-  cl.accept_only({"--table", "-o", "-j"});
+  cl.accept_only({"--table", "-o", "-j", "--force"});
   if (cl.positional.size() != 1)
     throw InputError("batch: give exactly one deck (pdamp batch DECK --table PARAMS.csv [-o OUTDIR] [-j N])");
   if (!cl.overrides.empty())
@@ -103,6 +106,7 @@ BatchArguments parse_batch_arguments(const CommandLine& cl) {
   a.deck = cl.positional[0];
   a.out_dir = cl.option("-o", default_output_dir(a.deck) + "_batch");
   a.table = cl.option("--table");
+  a.force = cl.has_option("--force");
   return a;
 }
 
@@ -110,6 +114,7 @@ BatchArguments parse_batch_arguments(const CommandLine& cl) {
 struct Batch {
   std::string deck, out_dir;
   int jobs = 1;
+  bool force = false;
   BatchTable table;
   std::vector<BatchRowFacts> facts;  ///< per row
   std::vector<int> nodes;            ///< the summary's history nodes
@@ -125,6 +130,7 @@ std::optional<Batch> checked_batch(const BatchArguments& a, const BatchRanks& ra
   b.deck = a.deck;
   b.out_dir = a.out_dir;
   b.jobs = a.jobs;
+  b.force = a.force;
   try {
     b.table = read_batch_table(a.table);
     b.facts = validate_batch_table(b.table, b.deck, b.jobs);
@@ -137,17 +143,20 @@ std::optional<Batch> checked_batch(const BatchArguments& a, const BatchRanks& ra
   return b;
 }
 
-/// Creates the output folder; true when every rank has it. Throws RunError on a rank that could
-/// not create it; false on the others.
-bool output_folder_ready(const std::string& out_dir, const BatchRanks& ranks) {
-  std::error_code ec;
-  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
-    throw InputError("the output folder " + out_dir + " is a file, not a folder (give -o a folder)");
-  fs::create_directories(out_dir, ec);
-  const bool made = fs::is_directory(out_dir);
-  if (ranks.all(made)) return true;
-  if (!made) throw RunError("cannot create the output folder " + out_dir + (ec ? ": " + ec.message() : std::string()));
-  return false;
+/// Claims the output folder on rank 0 (io/output_folder.h); true when every rank sees it. Throws
+/// InputError (a folder holding what pdamp did not write) or RunError on rank 0; false on the others.
+bool output_folder_ready(const Batch& b, const BatchRanks& ranks) {
+  std::vector<std::string> row_folders;
+  for (const BatchRow& row : b.table.rows) row_folders.push_back(row.folder);
+  bool ready = false;
+  try {
+    if (ranks.rank() == 0) claim_output_folder(b.out_dir, batch_folder_layout(row_folders), b.force);
+    ready = true;
+  } catch (const std::exception&) {
+    ranks.all(false);
+    throw;
+  }
+  return ranks.all(ready);
 }
 
 /// This rank's rows, none run yet: r, r + P, r + 2P, ...
@@ -181,7 +190,7 @@ void run_rows(const Batch& b, const std::string& rank_prefix, std::vector<BatchR
       const std::size_t i = next++;
       if (i >= results.size()) return;
       BatchRowResult& r = results[i];
-      run_row(b.deck, b.table, r.row, b.facts[r.row], b.nodes, b.out_dir, r);
+      run_row(b.deck, b.table, r.row, b.facts[r.row], b.nodes, b.out_dir, b.force, r);
       const std::string line = row_line(rank_prefix, b.table, r);
       const std::lock_guard<std::mutex> lock(print);
       std::cout << line << std::endl;
@@ -293,7 +302,7 @@ int batch_command(const CommandLine& cl) {
 
   const StopSignals stop_signals;
   const auto run_start = std::chrono::steady_clock::now();
-  if (!output_folder_ready(batch->out_dir, ranks)) return 1;
+  if (!output_folder_ready(*batch, ranks)) return 1;
   // This rank's threads take its rows in order.
   std::vector<BatchRowResult> results = rows_of_this_rank(batch->table.rows.size(), ranks);
   const std::string rank_prefix = ranks.size() > 1 ? "[rank " + std::to_string(ranks.rank()) + "] " : "";

@@ -11,7 +11,7 @@ namespace {
 // Options that stand alone (no value follows).
 bool is_flag(const std::string& name) {
   return name == "--help" || name == "--version" || name == "--log-x" || name == "--log-y" || name == "--points" ||
-         name == "--thread-every-phase";
+         name == "--thread-every-phase" || name == "--force";
 }
 
 }  // namespace

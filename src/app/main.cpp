@@ -26,9 +26,12 @@ namespace {
 const char* kUsage = R"(pdamp: explicit particle-damping simulation
 
 Usage:
-  pdamp run DECK [-o OUTDIR] [-D name=value]... [--threads N] [--restart FILE]
+  pdamp run DECK [-o OUTDIR] [-D name=value]... [--threads N] [--restart FILE] [--force]
                                         run a deck; outputs in OUTDIR (default: the deck's
-                                        name without extension, beside the deck); --restart
+                                        name without extension, beside the deck): a new or
+                                        empty folder or an earlier run's (marked by its
+                                        pdamp.outputs); --force writes beside other files,
+                                        never over them; --restart
                                         continues from a restart_NNNNNN.h5 of the same deck;
                                         --threads N (default: OMP_NUM_THREADS, else 1) runs
                                         the phases big enough to gain on N threads, with the
@@ -50,7 +53,7 @@ Usage:
              [--legend top-right|top-left|bottom-right|bottom-left]
                                         a line plot of CSV columns (one series per file and
                                         --y column): histories, energies, batch summaries
-  pdamp batch DECK --table PARAMS.csv [-o OUTDIR] [-j N]
+  pdamp batch DECK --table PARAMS.csv [-o OUTDIR] [-j N] [--force]
                                         one run per row of PARAMS.csv (a header of the deck's
                                         *PARAMETER names, optional column `name`), each in
                                         OUTDIR/<name or row_NNN>, then OUTDIR/summary.csv;

@@ -20,7 +20,7 @@ int thread_count(const std::string& text, const std::string& what) {
 }  // namespace
 
 int run_command(const CommandLine& cl) {
-  cl.accept_only({"-o", "--threads", "--thread-every-phase", "--restart"});
+  cl.accept_only({"-o", "--threads", "--thread-every-phase", "--restart", "--force"});
   if (cl.positional.size() != 1) throw InputError("run: give exactly one deck (pdamp run DECK [-o OUTDIR])");
   RunRequest request;
   if (cl.has_option("--threads")) {
@@ -33,6 +33,7 @@ int run_command(const CommandLine& cl) {
   request.deck = cl.positional[0];
   request.thread_every_phase = cl.has_option("--thread-every-phase");
   request.out_dir = cl.option("-o");
+  request.force = cl.has_option("--force");
   request.overrides = cl.overrides;
   request.restart = cl.option("--restart");
   const StopSignals stop_signals;

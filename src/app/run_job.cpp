@@ -16,6 +16,7 @@
 #include "deck/deck_reader.h"
 #include "io/csv_writers.h"
 #include "io/hdf5_writer.h"
+#include "io/output_folder.h"
 #include "io/output_writer.h"
 #include "io/restart_writer.h"
 #include "io/run_log.h"
@@ -193,11 +194,7 @@ RunOutcome run_job(const RunRequest& request) {
   RunOutcome outcome;
   outcome.out_dir = request.out_dir.empty() ? default_output_dir(request.deck) : request.out_dir;
   const std::string& out_dir = outcome.out_dir;
-  std::error_code ec;
-  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
-    throw InputError("the output folder " + out_dir + " is a file, not a folder (give -o a folder)");
-  fs::create_directories(out_dir, ec);
-  if (ec) throw RunError("cannot create the output folder " + out_dir + ": " + ec.message());
+  claim_output_folder(out_dir, run_folder_layout(), request.force);
   RunLog log(out_dir + "/pdamp.log", restart != nullptr);
   log_run_setup(log, request, solver, step, restart != nullptr);
   write_sweep_table(model, out_dir + "/sweep.csv");

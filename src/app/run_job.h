@@ -28,6 +28,7 @@ struct RunRequest {
   int threads = 1;                           ///< threads asked for (the results are the same bits for any count)
   std::string threads_from = "the default";  ///< where `threads` came from, for the log
   bool thread_every_phase = false;           ///< --thread-every-phase
+  bool force = false;  ///< --force: write into a folder holding files pdamp did not write (never over them)
 };
 
 struct RunOutcome {

@@ -235,7 +235,9 @@ TEST_CASE("vtk: pdamp run writes frames.pvd listing every frame with its time", 
                     "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
                     "*CONTACT_PARTICLE\n0.3, 0.3, 1, 0.0, 2, 0.7\n*LOAD_BODY_GRAVITY\n0, 0, -9.81\n"
                     "*CONTROL_TERMINATION\n0.01\n*DATABASE_VTK\n1.0e-3\n*END\n");
-  // A frame left by an earlier, longer run into the same folder: gone once this run starts.
+  // A frame left by an earlier, longer run into the same folder (marked as pdamp's): gone once
+  // this run starts.
+  dir.write("drop/pdamp.outputs", "an earlier run's marker");
   dir.write("drop/frames/particles_000099.vtp", "stale");
   const auto r = pdamp::test::run_pdamp("run " + deck, dir.path());
   REQUIRE(r.status == 0);
