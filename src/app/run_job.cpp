@@ -34,16 +34,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The output count of schedule entry `name` in `entries`, or `missing`.
-long long count_of(const std::vector<ScheduleEntryState>& entries, const std::string& name, long long missing) {
-  for (const ScheduleEntryState& e : entries)
-    if (e.name == name) return e.count;
-  return missing;
-}
-
-/// The count in a restart file, or -1 (a fresh run).
+/// The outputs of `name` that the run folder's files hold at the restart, or -1 (fresh files).
 long long resume_count(const RestartData* restart, const std::string& name) {
-  return restart ? count_of(restart->schedule, name, -1) : -1;
+  if (!restart) return -1;
+  for (const ScheduleEntryState& e : restart->schedule)
+    if (e.name == name) return e.written;
+  return -1;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -61,13 +57,18 @@ namespace {
 
 /// The restart file of --restart, checked against this model and restored into the solver; null
 /// for a fresh run.
-std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const std::string& fingerprint,
+std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const ModelFingerprint& fingerprint,
                                              ExplicitSolver& solver) {
   if (request.restart.empty()) return nullptr;
   auto restart = std::make_unique<RestartData>(read_restart(request.restart));
-  if (restart->fingerprint != fingerprint)
-    throw InputError("--restart " + request.restart +
-                     ": written for a different model (particles, nodes, time step or output requests differ)");
+  if (restart->fingerprint.hash != fingerprint.hash) {
+    const std::string differences = fingerprint_differences(restart->fingerprint.facts, fingerprint.facts);
+    throw InputError("--restart " + request.restart + ": written for a different model (" +
+                     (restart->fingerprint.facts.empty() || differences.empty()
+                          ? std::string("particles, nodes, time step or output requests differ")
+                          : differences) +
+                     ")");
+  }
   try {
     solver.restore_state(restart->solver);
   } catch (const RunError& e) {  // a file that does not fit this model is bad input: nothing is written
@@ -146,8 +147,9 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.
+/// `restart` null: fresh files (a fresh run, or a restart into a new folder).
 void add_writers(OutputSchedule& schedule, const Model& model, const std::string& out_dir,
-                 const std::string& fingerprint, const RestartData* restart) {
+                 const ModelFingerprint& fingerprint, const RestartData* restart) {
   const OutputRequests& o = model.outputs;
   if (o.history_interval > 0 && !o.history_nodes.empty())
     schedule.add(make_history_writer(model, out_dir + "/history.csv", resume_count(restart, "history")), "history");
@@ -160,14 +162,16 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
     schedule.add(
         make_restart_writer(model, out_dir, schedule, fingerprint, std::max(0LL, resume_count(restart, "restart"))),
         "restart");
-  if (restart) schedule.restore(restart->schedule);
 }
 
 /// A stop signal arrived after a complete step: save it, close what was written, and stop.
 [[noreturn]] void stop_on_signal(int signal, ExplicitSolver& solver, OutputSchedule& schedule, RunLog& log,
-                                 Progress& progress, const std::string& out_dir, const std::string& fingerprint,
+                                 Progress& progress, const std::string& out_dir, const ModelFingerprint& fingerprint,
                                  double wall_seconds) {
-  const std::string path = restart_path(out_dir, count_of(schedule.state(), "restart", 0));
+  long long restart_files = 0;
+  for (const ScheduleEntryState& e : schedule.state())
+    if (e.name == "restart") restart_files = e.written;
+  const std::string path = restart_path(out_dir, restart_files);
   write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
   progress.finish();
   schedule.close(RunEnd::Interrupted);
@@ -179,6 +183,24 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
   throw RunInterrupted("stopped by " + name + " at " + when + "; continue with --restart " + path, 128 + signal);
 }
 
+/// Where the outputs go: -o, else the folder of the restart file continued, else beside the deck.
+std::string output_folder(const RunRequest& request) {
+  if (!request.out_dir.empty()) return request.out_dir;
+  if (!request.restart.empty()) {
+    const fs::path folder = fs::path(request.restart).parent_path();
+    return folder.empty() ? "." : folder.string();
+  }
+  return default_output_dir(request.deck);
+}
+
+/// True when `out_dir` is the folder that holds the restart file (the run continues in its files).
+bool continues_in_place(const RunRequest& request, const std::string& out_dir) {
+  std::error_code ec;
+  fs::path folder = fs::path(request.restart).parent_path();
+  if (folder.empty()) folder = ".";
+  return fs::equivalent(folder, out_dir, ec);
+}
+
 }  // namespace
 
 RunOutcome run_job(const RunRequest& request) {
@@ -187,19 +209,26 @@ RunOutcome run_job(const RunRequest& request) {
   const Model model = read_deck(request.deck, options);
   const TimeStepChoice step = choose_time_step(model);
   ExplicitSolver solver(model, step, thread_plan(request));
-  const std::string fingerprint = model_fingerprint(model, step.dt);
+  const ModelFingerprint fingerprint = model_fingerprint(model, step.dt);
   const std::unique_ptr<RestartData> restart = restore_restart(request, fingerprint, solver);
 
   // Only now, with the input sound, does anything reach the disk.
   RunOutcome outcome;
-  outcome.out_dir = request.out_dir.empty() ? default_output_dir(request.deck) : request.out_dir;
+  outcome.out_dir = output_folder(request);
   const std::string& out_dir = outcome.out_dir;
+  // A restart into another folder starts a new output set there, its first outputs at the restart.
+  const bool in_place = restart && continues_in_place(request, out_dir);
   claim_output_folder(out_dir, run_folder_layout(), request.force);
-  RunLog log(out_dir + "/pdamp.log", restart != nullptr);
+  RunLog log(out_dir + "/pdamp.log", in_place);
   log_run_setup(log, request, solver, step, restart != nullptr);
+  if (restart && !in_place)
+    log.line("Outputs: a new set in this folder, from t = " + format_real(solver.time()) +
+             " (their first row); the run's earlier outputs stay in " +
+             fs::path(request.restart).parent_path().string());
   write_sweep_table(model, out_dir + "/sweep.csv");
   OutputSchedule schedule;
-  add_writers(schedule, model, out_dir, fingerprint, restart.get());
+  add_writers(schedule, model, out_dir, fingerprint, in_place ? restart.get() : nullptr);
+  if (restart) schedule.restore(restart->schedule, in_place);
 
   Progress progress(
       model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
@@ -215,6 +244,11 @@ RunOutcome run_job(const RunRequest& request) {
   };
   try {
     if (!restart) write_outputs();
+    if (restart && !in_place) {
+      solver.timer().start();
+      schedule.start_new_folder(solver);
+      solver.timer().mark(Phase::Outputs);
+    }
     while (!solver.finished()) {
       solver.step();
       write_outputs();

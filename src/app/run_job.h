@@ -21,7 +21,7 @@ class RunInterrupted : public std::runtime_error {
 
 struct RunRequest {
   std::string deck;
-  std::string out_dir;  ///< empty: the deck's name without extension, beside the deck
+  std::string out_dir;  ///< empty: the restart file's folder with --restart, else the deck's name beside it
   std::vector<std::pair<std::string, std::string>> overrides;  ///< -D name=value
   std::string restart;                       ///< a restart_NNNNNN.h5 to continue from; empty: from the start
   bool terminal = true;                      ///< the progress line on a terminal (off for batch rows)

@@ -6,36 +6,42 @@
 namespace pdamp {
 
 void OutputSchedule::add(std::unique_ptr<OutputWriter> writer, std::string name) {
-  entries_.push_back({std::move(writer), std::move(name), 0, -1.0});
+  entries_.push_back({std::move(writer), std::move(name), 0, 0, -1.0});
 }
 
-void OutputSchedule::write_due(const RunView& run) {
-  // Writers that record the schedule go last; an entry's count and time are updated before its
+template <class Wanted>
+void OutputSchedule::write_each(const RunView& run, Wanted wanted) {
+  // Writers that record the schedule go last; an entry's counts and time are updated before its
   // writer runs, so that what the restart writer records is the state after this step's outputs.
   for (int pass = 0; pass < 2; ++pass)
     for (Entry& e : entries_) {
-      if (e.writer->records_schedule() != (pass == 1)) continue;
-      // Output k is due at k * interval; computing it from k avoids drift from repeated addition.
-      const double due = static_cast<double>(e.count) * e.writer->interval();
-      if (run.time() >= due - 0.5 * run.dt()) {
-        e.last_time = run.time();
-        ++e.count;
-        // What the restart file records as written must be on disk: a run killed later continues
-        // from the files as they are.
-        if (pass == 1) flush();
-        e.writer->write(run);
-      }
+      if (e.writer->records_schedule() != (pass == 1) || !wanted(e)) continue;
+      e.last_time = run.time();
+      ++e.written;
+      // What the restart file records as written must be on disk: a run killed later continues
+      // from the files as they are.
+      if (pass == 1) flush();
+      e.writer->write(run);
     }
 }
 
+void OutputSchedule::write_due(const RunView& run) {
+  write_each(run, [&](Entry& e) {
+    // Output k is due at k * interval; computing it from k avoids drift from repeated addition.
+    const double due = static_cast<double>(e.count) * e.writer->interval();
+    const bool is_due = run.time() >= due - 0.5 * run.dt();
+    if (is_due) ++e.count;
+    return is_due;
+  });
+}
+
 void OutputSchedule::finish(const RunView& run) {
-  for (int pass = 0; pass < 2; ++pass)
-    for (Entry& e : entries_)
-      if (e.writer->records_schedule() == (pass == 1) && e.last_time < run.time()) {
-        e.last_time = run.time();
-        e.writer->write(run);
-      }
+  write_each(run, [&](const Entry& e) { return e.last_time < run.time(); });
   flush();
+}
+
+void OutputSchedule::start_new_folder(const RunView& run) {
+  write_each(run, [](const Entry&) { return true; });
 }
 
 void OutputSchedule::flush() {
@@ -48,11 +54,11 @@ void OutputSchedule::close(RunEnd end) {
 
 std::vector<ScheduleEntryState> OutputSchedule::state() const {
   std::vector<ScheduleEntryState> s;
-  for (const Entry& e : entries_) s.push_back({e.name, e.count, e.last_time});
+  for (const Entry& e : entries_) s.push_back({e.name, e.count, e.written, e.last_time});
   return s;
 }
 
-void OutputSchedule::restore(const std::vector<ScheduleEntryState>& saved) {
+void OutputSchedule::restore(const std::vector<ScheduleEntryState>& saved, bool same_folder) {
   auto names = [](auto begin, auto end) {
     std::string text;
     for (auto it = begin; it != end; ++it) text += (text.empty() ? "" : ", ") + it->name;
@@ -65,6 +71,7 @@ void OutputSchedule::restore(const std::vector<ScheduleEntryState>& saved) {
                      names(entries_.begin(), entries_.end()));
   for (size_t k = 0; k < saved.size(); ++k) {
     entries_[k].count = saved[k].count;
+    entries_[k].written = same_folder ? saved[k].written : 0;
     entries_[k].last_time = saved[k].last_time;
   }
 }

@@ -30,7 +30,8 @@ class OutputWriter {
 /// What a restart needs of one schedule entry (the restart file keeps these).
 struct ScheduleEntryState {
   std::string name;
-  long long count = 0;
+  long long count = 0;    ///< outputs due so far (output k is due at k * interval)
+  long long written = 0;  ///< outputs in this run folder's files: `count`, or fewer after a restart into a new folder
   double last_time = -1.0;
 };
 
@@ -43,6 +44,8 @@ class OutputSchedule {
   void write_due(const RunView& run);
   /// Writes every writer whose last output is older than now (the final state), then flushes.
   void finish(const RunView& run);
+  /// Writes every writer now, its counts kept: a restart's first outputs into a new folder.
+  void start_new_folder(const RunView& run);
   void flush();
   /// Closes every writer (OutputWriter::close); called once, on every way a run ends.
   void close(RunEnd end);
@@ -50,16 +53,21 @@ class OutputSchedule {
   /// Every entry's name, output count and last output time, in the order added.
   std::vector<ScheduleEntryState> state() const;
   /// Sets the counts and last times from a restart file; throws InputError unless the entries are
-  /// the same (names, in order) as this schedule's.
-  void restore(const std::vector<ScheduleEntryState>& saved);
+  /// the same (names, in order) as this schedule's. `same_folder`: the run continues in the folder
+  /// that holds its files (their outputs so far count); else its new folder holds none yet.
+  void restore(const std::vector<ScheduleEntryState>& saved, bool same_folder);
 
  private:
   struct Entry {
     std::unique_ptr<OutputWriter> writer;
     std::string name;
-    long long count = 0;  // outputs written so far
+    long long count = 0;    // outputs due so far
+    long long written = 0;  // outputs in this folder's files
     double last_time = -1.0;
   };
+  /// Calls every writer for which `wanted(entry)` holds, those recording the schedule last.
+  template <class Wanted>
+  void write_each(const RunView& run, Wanted wanted);
   std::vector<Entry> entries_;
 };
 

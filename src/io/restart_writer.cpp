@@ -120,6 +120,12 @@ class In {
     if (!file_.valid()) throw InputError("--restart " + path + ": cannot open it as an HDF5 file");
   }
 
+  /// True when the dataset `name` ("group/name" allowed) exists.
+  bool has(const std::string& name) const {
+    for (size_t slash = name.find('/'); slash != std::string::npos; slash = name.find('/', slash + 1))
+      if (H5Lexists(file_.get(), name.substr(0, slash).c_str(), H5P_DEFAULT) <= 0) return false;
+    return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
+  }
   /// Data of `name` as `type`; `cols` 0 for 1-D, else the required second dimension.
   template <typename T>
   std::vector<T> get(const std::string& name, hid_t type, size_t cols) const {
@@ -198,6 +204,7 @@ class In {
     State::fields(state, [&](const char* name, auto& value) { field(group + "/" + name, value); });
   }
 
+  bool has_text(const std::string& name) const { return H5Aexists(file_.get(), name.c_str()) > 0; }
   std::string text(const std::string& name) const {
     h5::Handle attr(H5Aopen(file_.get(), name.c_str(), H5P_DEFAULT), H5Aclose);
     if (!attr.valid()) fail("attribute " + name + " is missing");
@@ -226,7 +233,7 @@ class In {
 
 class RestartWriter : public OutputWriter {
  public:
-  RestartWriter(const Model& model, std::string out_dir, const OutputSchedule& schedule, std::string fingerprint,
+  RestartWriter(const Model& model, std::string out_dir, const OutputSchedule& schedule, ModelFingerprint fingerprint,
                 long long first_index)
       : model_(model),
         out_dir_(std::move(out_dir)),
@@ -244,18 +251,9 @@ class RestartWriter : public OutputWriter {
   const Model& model_;
   std::string out_dir_;
   const OutputSchedule& schedule_;
-  std::string fingerprint_;
+  ModelFingerprint fingerprint_;
   long long next_;
 };
-
-void hash_bytes(std::uint64_t& h, const void* data, size_t n) {
-  const unsigned char* p = static_cast<const unsigned char*>(data);
-  for (size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 1099511628211ull;  // FNV-1a
-}
-template <typename T>
-void hash_value(std::uint64_t& h, const T& v) {
-  hash_bytes(h, &v, sizeof v);
-}
 
 // Every history slot a contact or the free list names exists and is named once, and the store's
 // active count is the contacts': a slot read past the store's end, or shared by two contacts, would
@@ -289,30 +287,6 @@ void check_history_slots(const SolverState& s, const std::string& path) {
 
 }  // namespace
 
-std::string model_fingerprint(const Model& model, double dt) {
-  std::uint64_t h = 14695981039346656037ull;
-  hash_value(h, model.particles.size());
-  for (const ParticleSphere& s : model.particles) {
-    hash_value(h, s.node);
-    hash_value(h, s.part);
-    hash_value(h, s.radius);
-    for (int d = 0; d < 3; ++d) hash_value(h, s.position[d]);
-  }
-  hash_value(h, model.nodes.size());
-  for (const Node& n : model.nodes) {
-    hash_value(h, n.id);
-    for (int d = 0; d < 3; ++d) hash_value(h, n.position[d]);
-  }
-  hash_value(h, dt);
-  const OutputRequests& o = model.outputs;
-  for (double interval : {o.history_interval, o.energy_interval, o.vtk_interval, o.hdf5_interval, o.restart_interval})
-    hash_value(h, interval);
-  for (const HistoryNode& n : o.history_nodes) hash_value(h, n.node);
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
-}
-
 std::string restart_path(const std::string& out_dir, long long index) {
   char name[32];
   std::snprintf(name, sizeof name, "restart_%06lld.h5", index);
@@ -326,7 +300,8 @@ void write_restart(const std::string& path, const RestartData& data) {
     Out o(tmp);
     const SolverState& s = data.solver;
     o.text("format", kFormat);
-    o.text("fingerprint", data.fingerprint);
+    o.text("fingerprint", data.fingerprint.hash);
+    o.text("model_facts", data.fingerprint.facts);
     o.integer("version", kVersion);
     o.state("solver", s);
     o.state("solver", s.cavities);
@@ -335,15 +310,17 @@ void write_restart(const std::string& path, const RestartData& data) {
     o.state("lists", s.lists);
     o.state("store", s.store);
 
-    std::vector<long long> counts;
+    std::vector<long long> counts, written;
     std::vector<double> last;
     std::string names;
     for (const ScheduleEntryState& e : data.schedule) {
       counts.push_back(e.count);
+      written.push_back(e.written);
       last.push_back(e.last_time);
       names += e.name + "\n";
     }
     o.ints("schedule/count", counts);
+    o.ints("schedule/written", written);
     o.doubles("schedule/last_time", last);
     o.text("schedule_names", names);  // one per line, in schedule order
     o.close();
@@ -364,7 +341,8 @@ RestartData read_restart(const std::string& path) {
   if (in.integer("version") != kVersion)
     throw InputError("--restart " + path + ": restart format version " + std::to_string(in.integer("version")) +
                      ", this pdamp reads " + std::to_string(kVersion));
-  data.fingerprint = in.text("fingerprint");
+  data.fingerprint.hash = in.text("fingerprint");
+  if (in.has_text("model_facts")) data.fingerprint.facts = in.text("model_facts");  // not in files before 0.1.0's
   SolverState& s = data.solver;
   in.state("solver", s);
   in.state("solver", s.cavities);
@@ -375,21 +353,25 @@ RestartData read_restart(const std::string& path) {
   check_history_slots(s, path);
 
   const std::vector<long long> counts = in.ints("schedule/count");
+  // Outputs in the run folder's files; files written before restarts into a new folder had the count.
+  const std::vector<long long> written = in.has("schedule/written") ? in.ints("schedule/written") : counts;
   const std::vector<double> last = in.doubles("schedule/last_time");
   const std::string names = in.text("schedule_names");
   size_t at = 0;
   for (size_t k = 0; k < counts.size(); ++k) {
     const size_t end = names.find('\n', at);
-    if (end == std::string::npos || k >= last.size())
+    if (end == std::string::npos || k >= last.size() || k >= written.size())
       throw InputError("--restart " + path + ": the output schedule is incomplete");
-    data.schedule.push_back({names.substr(at, end - at), counts[k], last[k]});
+    if (counts[k] < 0 || written[k] < 0 || written[k] > counts[k] + 1)
+      throw InputError("--restart " + path + ": the output schedule's counts are out of range");
+    data.schedule.push_back({names.substr(at, end - at), counts[k], written[k], last[k]});
     at = end + 1;
   }
   return data;
 }
 
 std::unique_ptr<OutputWriter> make_restart_writer(const Model& model, const std::string& out_dir,
-                                                  const OutputSchedule& schedule, std::string fingerprint,
+                                                  const OutputSchedule& schedule, ModelFingerprint fingerprint,
                                                   long long first_index) {
   return std::make_unique<RestartWriter>(model, out_dir, schedule, std::move(fingerprint), first_index);
 }

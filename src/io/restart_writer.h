@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/model_fingerprint.h"
 #include "io/output_writer.h"
 #include "solver/solver_state.h"
 
@@ -15,15 +16,10 @@ class Model;
 
 /// What a restart file holds.
 struct RestartData {
-  std::string fingerprint;
+  ModelFingerprint fingerprint;  ///< facts empty in files of earlier versions
   SolverState solver;
   std::vector<ScheduleEntryState> schedule;
 };
-
-/// A hash (hex) of what must match between the run that wrote a restart file and the one that reads
-/// it: the particles (node, part, radius, position), the nodes, the time step and the output
-/// requests. Not the end time or end cycle: a restart may run further.
-std::string model_fingerprint(const Model& model, double dt);
 
 /// Writes `path` (through `path`.tmp, renamed when complete). Throws RunError on failure.
 void write_restart(const std::string& path, const RestartData& data);
@@ -33,7 +29,7 @@ RestartData read_restart(const std::string& path);
 /// OUTDIR/restart_NNNNNN.h5, NNNNNN counting from `first_index` (0, or the count a restart resumes
 /// at). The writer records `schedule` (which owns it) as it stands after the step's other outputs.
 std::unique_ptr<OutputWriter> make_restart_writer(const Model& model, const std::string& out_dir,
-                                                  const OutputSchedule& schedule, std::string fingerprint,
+                                                  const OutputSchedule& schedule, ModelFingerprint fingerprint,
                                                   long long first_index = 0);
 
 /// OUTDIR/restart_NNNNNN.h5 for index `index`.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <sstream>
 
 #include "io/restart_writer.h"
 #include "support/run_binary.h"
@@ -91,7 +92,19 @@ TEST_CASE("restart: a restart file from another deck is refused", "[restart][io]
                                (dir.path() / "a" / "restart_000001.h5").string(),
                            dir.path());
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Catch::Contains("different model"));
+  // It says what differs, with both values.
+  CHECK_THAT(r.err, Catch::Contains("different model (particles: 10 in the restart file, 9 in the deck; particle "
+                                    "node ids, parts and radii differ; particle initial positions differ; nodes: 11 "
+                                    "in the restart file, 10 in the deck; node ids and positions differ)"));
+  CHECK_FALSE(fs::exists(dir.path() / "b"));
+  std::string slower = shaken_deck();
+  slower.replace(slower.find("*DATABASE_NODOUT\n1.0e-4"), 23, "*DATABASE_NODOUT\n2.0e-4");
+  const auto outputs = run_pdamp("run " + dir.write("slower.k", slower) + " -o " + (dir.path() / "c").string() +
+                                     " --restart " + (dir.path() / "a" / "restart_000001.h5").string(),
+                                 dir.path());
+  CHECK(outputs.status == 2);
+  CHECK_THAT(outputs.err, Catch::EndsWith("different model (history interval (*DATABASE_NODOUT): 1e-04 in the "
+                                          "restart file, 2e-04 in the deck)\n"));
   const auto bad = run_pdamp("run " + deck + " --restart " + deck, dir.path());
   CHECK(bad.status == 2);
 }
@@ -285,4 +298,63 @@ TEST_CASE("restart: SIGTERM finishes the step, writes a restart file and exits 1
   // The file the signal wrote is the newest; it reads back and holds the stop time.
   const pdamp::RestartData data = pdamp::read_restart(newest_restart(out).string());
   CHECK(data.solver.time > 0.0);
+}
+
+namespace {
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::istringstream in(read_file(file));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("restart: -o NEWDIR starts a new output set at the restart time; the first folder is left as it was",
+          "[restart][io]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck_all_outputs("0.04"));
+  const fs::path full = dir.path() / "full", half = dir.path() / "half", fresh = dir.path() / "fresh";
+  REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
+  REQUIRE(run_pdamp("run " + deck + " -o " + half.string() + " -D T_END=0.02", dir.path()).status == 0);
+  const std::string half_history = read_file(half / "history.csv");
+  const auto r = run_pdamp(
+      "run " + deck + " -o " + fresh.string() + " --restart " + (half / "restart_000005.h5").string(),  // t = 0.02
+      dir.path());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(read_file(half / "history.csv") == half_history);
+  // history.csv and energy.csv: the header, then the uninterrupted run's rows from t = 0.02 on.
+  for (const char* file : {"history.csv", "energy.csv"}) {
+    INFO(file);
+    const std::vector<std::string> a = lines_of(full / file), b = lines_of(fresh / file);
+    REQUIRE(a.size() == 402);
+    REQUIRE(b.size() == 1 + 201);
+    CHECK(b[0] == a[0]);
+    CHECK(b[1].rfind("0.0200000", 0) == 0);
+    CHECK(std::equal(b.begin() + 1, b.end(), a.begin() + 201));
+  }
+  // Frames from 0 at t = 0.02: the uninterrupted run's frame 10 onwards, byte for byte.
+  CHECK(read_file(fresh / "frames/particles_000000.vtp") == read_file(full / "frames/particles_000010.vtp"));
+  CHECK(read_file(fresh / "frames/cavity_000010.vtp") == read_file(full / "frames/cavity_000020.vtp"));
+  CHECK_FALSE(fs::exists(fresh / "frames/particles_000011.vtp"));
+  CHECK_THAT(read_file(fresh / "frames.pvd"), Catch::Contains("<DataSet timestep=\"0.0200000"));
+  // results.h5's first frame is the restart time's; the run is recorded as finished.
+  CHECK_THAT(h5dump("-d /frames/time", fresh / "results.h5", dir.path()), Catch::Contains("(0): 0.02, 0.021,"));
+  CHECK_THAT(h5dump("-a /run_status", fresh / "results.h5", dir.path()), Catch::Contains("\"finished\""));
+  CHECK_THAT(read_file(fresh / "pdamp.log"), Catch::Contains("Outputs: a new set in this folder, from t = 0.02"));
+  // Its restart files count from 0 at t = 0.02, and one of them continues in its folder (no -o).
+  const std::vector<fs::path> files = restart_files(fresh);
+  REQUIRE(files.size() == 6);  // t = 0.02, 0.024, ..., 0.04
+  CHECK(pdamp::read_restart(files.front().string()).solver.time == Approx(0.02));
+  const fs::path again = dir.path() / "again";
+  fs::copy(fresh, again, fs::copy_options::recursive);
+  const auto r2 = run_pdamp("run " + deck + " --restart " + (again / "restart_000002.h5").string(), dir.path());
+  INFO(r2.err);
+  REQUIRE(r2.status == 0);
+  for (const char* file : {"history.csv", "energy.csv", "frames.pvd"}) {
+    INFO(file);
+    CHECK(read_file(again / file) == read_file(fresh / file));
+  }
 }

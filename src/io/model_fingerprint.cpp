@@ -1,0 +1,109 @@
+#include "io/model_fingerprint.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+#include "core/text.h"
+#include "model/model.h"
+
+namespace pdamp {
+namespace {
+
+/// FNV-1a over the bytes of values, in order.
+class Hash {
+ public:
+  template <typename T>
+  Hash& add(const T& v) {
+    const unsigned char* p = reinterpret_cast<const unsigned char*>(&v);
+    for (size_t k = 0; k < sizeof v; ++k) h_ = (h_ ^ p[k]) * 1099511628211ull;
+    return *this;
+  }
+  std::string hex() const {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h_));
+    return text;
+  }
+
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
+
+std::vector<std::pair<std::string, std::string>> parse_facts(const std::string& facts) {
+  std::vector<std::pair<std::string, std::string>> m;
+  std::istringstream in(facts);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t colon = line.find(": ");
+    if (colon != std::string::npos) m.emplace_back(line.substr(0, colon), line.substr(colon + 2));
+  }
+  return m;
+}
+
+}  // namespace
+
+ModelFingerprint model_fingerprint(const Model& model, double dt) {
+  // One sequence of values, as restart files of every version hashed them; the facts split it up.
+  Hash all, particles, positions, nodes;
+  all.add(model.particles.size());
+  for (const ParticleSphere& s : model.particles) {
+    all.add(s.node).add(s.part).add(s.radius);
+    particles.add(s.node).add(s.part).add(s.radius);
+    for (int d = 0; d < 3; ++d) all.add(s.position[d]), positions.add(s.position[d]);
+  }
+  all.add(model.nodes.size());
+  for (const Node& n : model.nodes) {
+    all.add(n.id), nodes.add(n.id);
+    for (int d = 0; d < 3; ++d) all.add(n.position[d]), nodes.add(n.position[d]);
+  }
+  all.add(dt);
+  const OutputRequests& o = model.outputs;
+  for (double interval : {o.history_interval, o.energy_interval, o.vtk_interval, o.hdf5_interval, o.restart_interval})
+    all.add(interval);
+  std::string history_nodes;
+  Hash history;
+  for (const HistoryNode& n : o.history_nodes) {
+    all.add(n.node), history.add(n.node);
+    history_nodes += (history_nodes.empty() ? "" : " ") + std::to_string(n.node);
+  }
+  constexpr size_t kListedNodes = 16;  // a longer list is a hash: the facts stay a short attribute
+  if (o.history_nodes.size() > kListedNodes)
+    history_nodes = std::to_string(o.history_nodes.size()) + " nodes (hash " + history.hex() + ")";
+
+  ModelFingerprint f;
+  f.hash = all.hex();
+  auto fact = [&](const std::string& name, const std::string& value) { f.facts += name + ": " + value + "\n"; };
+  fact("particles", std::to_string(model.particles.size()));
+  fact("particle node ids, parts and radii (hash)", particles.hex());
+  fact("particle initial positions (hash)", positions.hex());
+  fact("nodes", std::to_string(model.nodes.size()));
+  fact("node ids and positions (hash)", nodes.hex());
+  fact("time step", format_real(dt));
+  fact("history interval (*DATABASE_NODOUT)", format_real(o.history_interval));
+  fact("energy interval (*DATABASE_GLSTAT)", format_real(o.energy_interval));
+  fact("frame interval (*DATABASE_VTK)", format_real(o.vtk_interval));
+  fact("results.h5 interval (*DATABASE_HDF5)", format_real(o.hdf5_interval));
+  fact("restart interval (*DATABASE_RESTART)", format_real(o.restart_interval));
+  fact("history nodes (*DATABASE_HISTORY_NODE)", history_nodes.empty() ? "none" : history_nodes);
+  return f;
+}
+
+std::string fingerprint_differences(const std::string& file_facts, const std::string& deck_facts) {
+  const auto file = parse_facts(file_facts), deck = parse_facts(deck_facts);
+  std::string text;
+  for (const auto& [name, value] : deck) {
+    const auto there = std::find_if(file.begin(), file.end(), [&](const auto& f) { return f.first == name; });
+    const std::string theirs = there == file.end() ? "not recorded" : there->second;
+    if (theirs == value) continue;
+    const std::string hashed = " (hash)";  // a hash's value says nothing to a reader: only that it differs
+    const bool is_hash = name.size() > hashed.size() && name.compare(name.size() - hashed.size(), hashed.size(), hashed) == 0;
+    text += (text.empty() ? "" : "; ") +
+            (is_hash ? name.substr(0, name.size() - hashed.size()) + " differ"
+                     : name + ": " + theirs + " in the restart file, " + value + " in the deck");
+  }
+  return text;
+}
+
+}  // namespace pdamp
