@@ -1,8 +1,8 @@
 #include "io/model_fingerprint.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
-#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -98,7 +98,8 @@ std::string fingerprint_differences(const std::string& file_facts, const std::st
     const std::string theirs = there == file.end() ? "not recorded" : there->second;
     if (theirs == value) continue;
     const std::string hashed = " (hash)";  // a hash's value says nothing to a reader: only that it differs
-    const bool is_hash = name.size() > hashed.size() && name.compare(name.size() - hashed.size(), hashed.size(), hashed) == 0;
+    const bool is_hash =
+        name.size() > hashed.size() && name.compare(name.size() - hashed.size(), hashed.size(), hashed) == 0;
     text += (text.empty() ? "" : "; ") +
             (is_hash ? name.substr(0, name.size() - hashed.size()) + " differ"
                      : name + ": " + theirs + " in the restart file, " + value + " in the deck");

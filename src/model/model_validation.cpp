@@ -86,6 +86,33 @@ void require_particle_part(const Model& m, int part, const SourceLocation& where
              "; particles need *MAT_ELASTIC or *MAT_VISCOELASTIC_MAXWELL3");
 }
 
+/// A facet with a node twice (beyond N4 = N3 of a triangle) or of no area has no normal: a contact
+/// on it would push along an arbitrary direction.
+void refuse_degenerate_facet(const Model& m, const ShellElement& s) {
+  const std::string eid = "shell " + std::to_string(s.id);
+  const int corners = s.is_triangle() ? 3 : 4;
+  for (int a = 0; a < corners; ++a)
+    for (int b = a + 1; b < corners; ++b)
+      if (s.nodes[static_cast<size_t>(a)] == s.nodes[static_cast<size_t>(b)])
+        fail(s.where, "ELEMENT_SHELL", "N" + std::to_string(b + 1),
+             eid + " names node " + std::to_string(s.nodes[static_cast<size_t>(a)]) +
+                 " twice (only N4 = N3 is allowed: a triangle)");
+  auto check = [&](int i, int j, int k) {
+    const Vec3 &p = m.node(s.nodes[static_cast<size_t>(i)])->position,
+               &q = m.node(s.nodes[static_cast<size_t>(j)])->position,
+               &r = m.node(s.nodes[static_cast<size_t>(k)])->position;
+    const double longest2 = std::max({(q - p).squaredNorm(), (r - q).squaredNorm(), (p - r).squaredNorm()});
+    // Twice the area against the longest edge squared: 0 for a sliver or coincident nodes, whatever the units.
+    if ((q - p).cross(r - p).norm() <= 1e-9 * longest2)
+      fail(s.where, "ELEMENT_SHELL", "N1",
+           eid + " has no area: nodes " + std::to_string(s.nodes[static_cast<size_t>(i)]) + ", " +
+               std::to_string(s.nodes[static_cast<size_t>(j)]) + " and " +
+               std::to_string(s.nodes[static_cast<size_t>(k)]) + " lie on one line or on one point");
+  };
+  check(0, 1, 2);
+  if (!s.is_triangle()) check(0, 2, 3);
+}
+
 // Shell cavities take their facets from the shell part; the surface must be closed so that
 // "inside" means something.
 void build_shell_facets(const Model& m, Cavity& c) {
@@ -100,6 +127,7 @@ void build_shell_facets(const Model& m, Cavity& c) {
         ++directed[{u, v}];
       }
     };
+    refuse_degenerate_facet(m, s);
     add_triangle(s.nodes[0], s.nodes[1], s.nodes[2]);
     if (!s.is_triangle()) add_triangle(s.nodes[0], s.nodes[2], s.nodes[3]);
   }

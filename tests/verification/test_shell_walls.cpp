@@ -8,6 +8,8 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/text.h"
+#include "core/vec3.h"
 #include "support/run_deck.h"
 
 using pdamp::test::DeckRun;
@@ -79,4 +81,58 @@ TEST_CASE("shell walls: a particle that leaves a faceted cavity stops the run", 
     CHECK_THAT(e.what(), Catch::Contains("particle 2") && Catch::Contains("cavity 1"));
   }
   CHECK(stopped);
+}
+
+namespace {
+
+// A sphere of radius 0.001 in the cube of kCube, fired from `start` at `velocity`; the step is set
+// for VMAX 0.5 (the automatic step's design speed).
+std::string fired_deck(const pdamp::Vec3& start, const pdamp::Vec3& velocity) {
+  auto text = [](const pdamp::Vec3& v) {
+    return pdamp::format_real(v.x()) + ", " + pdamp::format_real(v.y()) + ", " + pdamp::format_real(v.z());
+  };
+  return std::string(
+             "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n"
+             "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n") +
+         kCube + "*NODE\n2, " + text(start) + "\n*PARTICLE_SPHERE\n2, 1, 0.001\n*INITIAL_VELOCITY_NODE\n2, " +
+         text(velocity) + "\n*CONTROL_PARTICLE\n0.5\n*CONTROL_TERMINATION\n1.0\n*END\n";
+}
+
+}  // namespace
+
+TEST_CASE("shell walls: at speeds up to 4 x VMAX no impact tunnels, on a face, a shared edge, a cube edge or a corner",
+          "[verification][shell]") {
+  using pdamp::Vec3;
+  struct Target {
+    const char* name;
+    Vec3 point, from;  // the wall point aimed at; the direction the sphere comes from
+  };
+  const Target targets[] = {
+      {"face, head on", {0.015, 0.005, 0.0}, {0, 0, 1}},
+      {"face, 60 degrees off the normal", {0.008, 0.005, 0.0}, {std::sqrt(3.0), 0, 1}},
+      {"shared diagonal of two triangles", {0.01, 0.01, 0.0}, {1, 1, 1}},
+      {"cube edge", {0.01, 0.0, 0.0}, {0, 1, 1}},
+      {"cube corner", {0.0, 0.0, 0.0}, {1, 1, 1}},
+      {"cube corner, glancing", {0.0, 0.0, 0.0}, {1, 0.35, 0.3}},
+  };
+  constexpr double kRadius = 0.001;
+  for (const Target& t : targets)
+    for (double speed : {0.5, 2.0}) {
+      INFO(t.name << " at " << speed << " m/s");
+      const Vec3 from = t.from.normalized();
+      DeckRun run(fired_deck(t.point + 6.0 * kRadius * from, -speed * from));
+      double closest = 1.0;  // the centre's least distance to any of the cube's planes
+      bool touched = false;
+      // Long enough to travel 14 radii: the 5 to the wall, the impacts, and away again.
+      const double duration = 14.0 * kRadius / speed;
+      while (run->time() < duration) {
+        run->step();
+        const Vec3& x = run.x(2);
+        for (int d = 0; d < 3; ++d) closest = std::min({closest, x[d], 0.02 - x[d]});
+        touched = touched || run.force(2).norm() > 0.0;
+      }
+      CHECK(touched);
+      // Hertz at 4 x VMAX overlaps by about 1 % of the radius: the centre stays a radius inside.
+      CHECK(closest > 0.95 * kRadius);
+    }
 }

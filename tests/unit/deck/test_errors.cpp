@@ -491,3 +491,16 @@ TEST_CASE("deck errors: a deck without *CONTROL_TERMINATION", "[deck][errors]") 
   expect_error("no_termination.k",
                {"no_termination.k", 1, "CONTROL_TERMINATION", "ENDTIM", "the deck has no *CONTROL_TERMINATION"});
 }
+
+TEST_CASE("deck errors: a facet of no area, or naming a node twice, is refused at its line", "[deck][errors]") {
+  expect_error("shell_zero_area.k", {"shell_zero_area.k", 27, "ELEMENT_SHELL", "N1",
+                                     "shell 2 has no area: nodes 15, 16 and 17 lie on one line or on one point"});
+  expect_error("shell_repeated_node.k", {"shell_repeated_node.k", 27, "ELEMENT_SHELL", "N3",
+                                         "shell 2 names node 16 twice (only N4 = N3 is allowed: a triangle)"});
+}
+
+TEST_CASE("deck errors: a cylinder of no length, a spring on a node without mass", "[deck][errors]") {
+  expect_error("cylinder_zero_length.k", {"cylinder_zero_length.k", 17, "CAVITY_CYLINDER", "L", "must be > 0, got 0"});
+  expect_error("spring_on_massless_node.k", {"spring_on_massless_node.k", 9, "ELEMENT_SPRING_GROUND", "NID",
+                                             "node 2 has no mass: give it an *ELEMENT_MASS"});
+}
