@@ -171,7 +171,11 @@ class In {
   void field(const std::string& name, std::vector<Vec3>& v) const { v = vecs(name); }
   void field(const std::string& name, std::vector<double>& v) const { v = doubles(name); }
   void field(const std::string& name, std::vector<int>& v) const { ints_into(name, v); }
-  void field(const std::string& name, double& v) const { v = scalar(name); }
+  void field(const std::string& name, double& v) const {
+    // Added after format 1's first files: absent there, its default (0: not recorded) holds.
+    if (name == "solver/energy_scale" && !has(name)) return;
+    v = scalar(name);
+  }
   void field(const std::string& name, long long& v) const { v = integer(name); }
   void field(const std::string& name, int& v) const { v = static_cast<int>(integer(name)); }
   void field(const std::string& name, ContactWork& w) const {

@@ -272,6 +272,7 @@ void ExplicitSolver::step() {
   structure_.end_step(dt_);
   timer_.mark(Phase::Velocities);
   check_failures();
+  if (steps_ % kEnergyCheckSteps == 0) check_energy_growth();
   timer_.mark(Phase::Checks);
 }
 
@@ -332,6 +333,19 @@ void ExplicitSolver::check_failures() const {
     throw RunError(at_step(
         time_, steps_, overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit)));
   }
+}
+
+void ExplicitSolver::check_energy_growth() {
+  const EnergyLedger e = energy();
+  // The largest term so far, not now: an oscillation passes through states where every term is
+  // near zero. Restart files keep it, so a restarted run stops where the uninterrupted one would.
+  energy_scale_ = std::max(energy_scale_, std::abs(e.initial_stored));
+  for (double term : {e.ke_particles, e.ke_structure, e.pe_springs, e.pe_contact, e.pe_body, e.w_external, e.e_dashpot,
+                      e.e_pp_normal, e.e_pp_friction, e.e_pw_normal, e.e_pw_friction})
+    energy_scale_ = std::max(energy_scale_, std::abs(term));
+  const double created = -e.balance();
+  if (!std::isfinite(created) || !(created <= kEnergyGrowthLimit * energy_scale_))
+    throw RunError(at_step(time_, steps_, energy_growth_message(created, energy_scale_, kEnergyGrowthLimit)));
 }
 
 EnergyLedger ExplicitSolver::energy() const {

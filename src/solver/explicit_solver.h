@@ -23,6 +23,14 @@ namespace pdamp {
 
 /// Overlap (fraction of the smaller radius) beyond which a run stops: the step is too large.
 constexpr double kOverlapLimit = 0.05;
+/// Energy created (the ledger's -e_balance), as a fraction of the largest ledger term seen at the
+/// checks so far, beyond which a run stops: more energy from nothing than the run ever held in any
+/// one form. Sound runs at the automatic step stay below 1e-4 (the regression decks: 5e-5 at most);
+/// a fixed step of omega dt on the stiffest spring gives (omega dt / 2)^2, below 1 exactly while the
+/// central difference is stable (omega dt < 2), and the energy runs away past it. Checked every
+/// kEnergyCheckSteps steps; a ledger no longer finite stops the run at once.
+constexpr double kEnergyGrowthLimit = 1.0;
+constexpr long long kEnergyCheckSteps = 100;  // an unstable step grows the energy x 3 or more a step
 
 /// Each phase runs on the threads asked only when it has enough work: below these sizes the
 /// threads' start and merge cost more than they save (measured, docs/benchmarks.md). The results
@@ -106,6 +114,7 @@ class ExplicitSolver final : public RunView {
   void choose_contact_threads();
   void update_cavities();
   void check_failures() const;
+  void check_energy_growth();
 
   const Model* model_;
   double dt_;
@@ -141,6 +150,7 @@ class ExplicitSolver final : public RunView {
   bool particle_loads_ = false;
   bool has_facets_ = false;
   double initial_stored_ = 0.0;
+  double energy_scale_ = 0.0;  // the ledger's largest term at the energy checks so far
 };
 
 }  // namespace pdamp

@@ -29,4 +29,14 @@ std::string overlap_message(int node_id, int partner_node, int cavity_id, double
          " %); likely cause: the time step is too large for the impact speed (set VMAX or DTINIT)";
 }
 
+std::string energy_growth_message(double created, double scale, double limit) {
+  const std::string cause =
+      "; likely cause: the time step is too large for the stiffest contact or spring (lower DTINIT or TSSFAC, or "
+      "raise VMAX on *CONTROL_PARTICLE)";
+  if (!std::isfinite(created)) return "the energy ledger is no longer a finite number" + cause;
+  return "the energy ledger grew by " + format_significant(created) + " from nothing (" +
+         format_significant(scale > 0 ? created / scale : created) + " of its largest term " +
+         format_significant(scale) + ", the limit " + format_significant(limit) + ")" + cause;
+}
+
 }  // namespace pdamp

@@ -18,4 +18,7 @@ std::string escape_message(int node_id, int cavity_id);
 /// of the smaller radius, past `limit`.
 std::string overlap_message(int node_id, int partner_node, int cavity_id, double fraction, double limit);
 
+/// The energy ledger shows `created` energy from nothing, past `limit` x `scale` (its largest term).
+std::string energy_growth_message(double created, double scale, double limit);
+
 }  // namespace pdamp

@@ -66,6 +66,7 @@ SolverState ExplicitSolver::save_state() const {
   s.work = work_;
   s.particle_external = particle_external_;
   s.initial_stored = initial_stored_;
+  s.energy_scale = energy_scale_;
   s.cavities = {cavity_offset_, cavity_velocity_, cavity_force_};
   s.reaction = reaction_;
   return s;
@@ -109,6 +110,7 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   work_ = s.work;
   particle_external_ = s.particle_external;
   initial_stored_ = s.initial_stored;
+  energy_scale_ = s.energy_scale;
   cavity_offset_ = s.cavities.offset;
   cavity_velocity_ = s.cavities.velocity;
   cavity_force_ = s.cavities.force;

@@ -57,6 +57,7 @@ struct SolverState {
   ContactWork work;  ///< work done on the contacts so far
   double particle_external = 0.0;
   double initial_stored = 0.0;
+  double energy_scale = 0.0;   ///< the ledger's largest term seen at the energy checks (0: not recorded)
   std::vector<Vec3> reaction;  ///< the cavities' forces summed on each structural node
   ParticleState particles;     ///< every field, in the current (reordered) particle order
   StructureState structure;
@@ -73,6 +74,7 @@ struct SolverState {
     visit("work", s.work);
     visit("particle_external", s.particle_external);
     visit("initial_stored", s.initial_stored);
+    visit("energy_scale", s.energy_scale);
     visit("reaction", s.reaction);
   }
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "contact/contact_laws.h"
@@ -84,11 +85,13 @@ double estimate_impact_speed(const Model& m) {
 
 /// The time scales a step must resolve (infinity where there is none).
 struct TimeScales {
-  double rayleigh = INFINITY;    ///< Rayleigh wave across the smallest sphere of each material
-  double contact = INFINITY;     ///< the normal law's shortest impact at the impact speed
-  std::string contact_between;   ///< which contact that is, for messages
-  double structure = INFINITY;   ///< period of the stiffest spring-mass pair
-  double tangential = INFINITY;  ///< the tangential law's own limit (viscous friction, TMODEL 2)
+  double rayleigh = INFINITY;          ///< Rayleigh wave across the smallest sphere of each material
+  double contact = INFINITY;           ///< the normal law's shortest impact at the impact speed
+  std::string contact_between;         ///< which contact that is, for messages
+  double structure = INFINITY;         ///< period of the stiffest spring-mass pair
+  double structure_stable = INFINITY;  ///< a step below which the springs cannot go unstable: 2 / omega_max
+  std::string structure_node;          ///< the node that sets it, for messages
+  double tangential = INFINITY;        ///< the tangential law's own limit (viscous friction, TMODEL 2)
 };
 
 TimeScales time_scales(const Model& m, double impact_speed) {
@@ -126,6 +129,24 @@ TimeScales time_scales(const Model& m, double impact_speed) {
     if (s.node2) mass = std::min(mass, m.node_mass(s.node2));
     if (s.stiffness > 0.0 && mass > 0.0)
       t.structure = std::min(t.structure, 2.0 * M_PI * std::sqrt(mass / s.stiffness));
+  }
+  // omega_max^2 <= the largest row sum of M^-1 K (Gershgorin): per node, its ground springs' stiffness
+  // plus twice that of its springs to other nodes, over its mass. So 2 / omega_max >= the step below.
+  std::map<int, double> row_stiffness;
+  for (const SpringElement& s : m.springs) {
+    if (!(s.stiffness > 0.0)) continue;
+    row_stiffness[s.node1] += (s.node2 ? 2.0 : 1.0) * s.stiffness;
+    if (s.node2) row_stiffness[s.node2] += 2.0 * s.stiffness;
+  }
+  for (const auto& [node, stiffness] : row_stiffness) {
+    const double mass = m.node_mass(node);
+    if (!(mass > 0.0)) continue;
+    const double stable = 2.0 / std::sqrt(stiffness / mass);
+    if (stable < t.structure_stable) {
+      t.structure_stable = stable;
+      t.structure_node = "node " + std::to_string(node) + " (springs of stiffness " + format_significant(stiffness) +
+                         " on mass " + format_significant(mass) + ")";
+    }
   }
   t.tangential = laws.step_limit(m);
   return t;
@@ -216,6 +237,10 @@ TimeStepChoice choose_time_step(const Model& m) {
       << ")";
     c.warnings.push_back(w.str());
   }
+  if (c.dt >= t.structure_stable)
+    c.warnings.push_back("the step " + format_significant(c.dt) + " is at or above the springs' stable step " +
+                         format_significant(t.structure_stable) + " (2 / omega_max, bounded at " + t.structure_node +
+                         "): the structure's motion may grow without bound; a step below it is safe");
   return c;
 }
 
