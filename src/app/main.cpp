@@ -79,6 +79,7 @@ int check(const CommandLine& cl) {
   write_model_summary(model, laws.summary, std::cout);
   const TimeStepChoice step = choose_time_step(model);  // refuses DTADAPT with DTINIT, as run does
   std::cout << "Time step: " << step.explanation << " (governed by the " << step.governs << ")\n";
+  std::cout << "Steps: " << format_significant(step.steps, 6) << " to the end\n";
   for (const std::string& w : step.warnings) std::cout << "Warning: " << w << "\n";
   std::cout << "Deck OK\n";
   return 0;

@@ -199,6 +199,24 @@ std::string explain(const Model& m, const TimeScales& t, const TimeStepChoice& c
   return why.str();
 }
 
+/// How many steps the run takes; too many for a lifetime is refused, days of it warned of.
+void add_step_count(const Model& m, TimeStepChoice& c) {
+  c.steps = std::ceil(m.controls.end_time / c.dt - 0.5);
+  if (m.controls.end_cycle > 0) c.steps = std::min(c.steps, static_cast<double>(m.controls.end_cycle));
+  const std::string count = format_significant(c.steps, 3) + " steps of " + format_significant(c.dt) + " (" +
+                            c.governs + ") to the end time " + format_significant(m.controls.end_time);
+  const std::string size = m.particles.empty()
+                               ? std::string()
+                               : ", " + format_significant(c.steps * static_cast<double>(m.particles.size()), 3) +
+                                     " particle-steps (docs/benchmarks.md: about 1e7 a second on a core)";
+  if (c.steps > kMostSteps)
+    throw InputError(m.controls.termination_where, "CONTROL_TERMINATION", "ENDTIM",
+                     "the run would need " + count + size + ", beyond the " + format_significant(kMostSteps) +
+                         " a double's time can count; shorten ENDTIM (or set ENDCYC), or soften what sets the step");
+  if (c.steps > kManySteps || c.steps * static_cast<double>(m.particles.size()) > kManyParticleSteps)
+    c.warnings.push_back("the run needs " + count + size);
+}
+
 }  // namespace
 
 TimeStepChoice choose_time_step(const Model& m) {
@@ -237,6 +255,7 @@ TimeStepChoice choose_time_step(const Model& m) {
       << ")";
     c.warnings.push_back(w.str());
   }
+  add_step_count(m, c);
   if (c.dt >= t.structure_stable)
     c.warnings.push_back("the step " + format_significant(c.dt) + " is at or above the springs' stable step " +
                          format_significant(t.structure_stable) + " (2 / omega_max, bounded at " + t.structure_node +

@@ -20,6 +20,7 @@ struct TimeStepChoice {
   /// Steps that resolve the shortest contact too coarsely (DTINIT, or TSSFAC above 2.5): one
   /// sentence each, naming the contact and the step that would do; `check` and `run` print them.
   std::vector<std::string> warnings;
+  double steps = 0.0;  ///< to the end time at this step, or ENDCYC when it comes first
 };
 
 /// Fractions of the characteristic times a step may take (docs/theory.md).
@@ -27,8 +28,14 @@ constexpr double kRayleighFraction = 0.2;
 constexpr double kStepsPerContact = 50.0;
 /// Fewer steps than this across the shortest contact draw a warning (a Hertz impact overshoots).
 constexpr double kFewestStepsPerContact = 20.0;
+/// A run of more steps than this draws a warning (days of computing); of more than the limit, it is
+/// refused: the time t + dt keeps less than 1e-4 of dt in a double, and the run would take years.
+constexpr double kManySteps = 1e9;
+constexpr double kManyParticleSteps = 1e12;  ///< a day on one core at 1e7 a second
+constexpr double kMostSteps = 1e12;
 
-/// Throws InputError when DTADAPT 1 comes with a fixed DTINIT.
+/// Throws InputError when DTADAPT 1 comes with a fixed DTINIT, or when the run would need more
+/// than kMostSteps steps.
 TimeStepChoice choose_time_step(const Model& model);
 
 /// DTADAPT 1: the automatic step at a ladder of impact speeds around the initial one (VMAX or its

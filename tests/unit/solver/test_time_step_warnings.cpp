@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "core/error.h"
 #include "core/text.h"
 #include "deck/deck_reader.h"
 #include "solver/time_step.h"
@@ -52,5 +53,48 @@ TEST_CASE("time step: a DTINIT or TSSFAC that gives a contact fewer than 20 step
     CHECK(scaled.warnings[0].find("TSSFAC") != std::string::npos);
     CHECK(scaled.warnings[0].find("only 16.7 steps") != std::string::npos);
     CHECK(step_of("*CONTROL_TIMESTEP\n0.0, 2.0\n").warnings.empty());
+  }
+}
+
+namespace {
+
+// One steel sphere of radius `radius` and modulus `youngs` in a cube of 100 radii, for `end_time`.
+std::string extreme_deck(double radius, double youngs, double end_time) {
+  const std::string r = pdamp::format_real(radius), side = pdamp::format_real(100 * radius);
+  return "*KEYWORD\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 1, 1, 1, 1\n"
+         "*MAT_ELASTIC\n1, 7860.0, " +
+         pdamp::format_real(youngs) +
+         ", 0.29\n*MAT_RIGID\n2, 7860.0\n*PART\nballs\n1, 0, 1\nwalls\n2, 0, 2\n*CAVITY_BOX\n1, 1, 2, 0, 0, 0, " +
+         side + ", " + side + ", " + side + "\n*PARTICLE_GENERATE\n1, 1, 1, " + r + ", 7\n*CONTROL_PARTICLE\n1.0\n" +
+         "*CONTROL_TERMINATION\n" + pdamp::format_real(end_time) + ",\n*END\n";
+}
+
+}  // namespace
+
+TEST_CASE(
+    "time step: extreme but legal values give an answer at once: the steps counted, days warned of, a lifetime "
+    "refused",
+    "[unit][time step]") {
+  pdamp::test::TempDir dir;
+  auto choose = [&](double radius, double youngs, double end_time) {
+    return pdamp::choose_time_step(pdamp::read_deck(dir.write("deck.k", extreme_deck(radius, youngs, end_time))));
+  };
+  // E = 1e15 for 1 ms: a step of 3e-9 (the Rayleigh time), some 3e5 steps, no warning.
+  const pdamp::TimeStepChoice stiff = choose(0.001, 1e15, 1e-3);
+  CHECK(stiff.steps == Approx(1e-3 / stiff.dt).epsilon(1e-6));
+  CHECK(stiff.warnings.empty());
+  // For 100 s it is some 3e10 steps: warned, with the count.
+  const pdamp::TimeStepChoice days = choose(0.001, 1e15, 100.0);
+  REQUIRE(days.warnings.size() == 1);
+  CHECK_THAT(days.warnings[0],
+             Catch::StartsWith("the run needs " + pdamp::format_significant(days.steps, 3) + " steps of ") &&
+                 Catch::Contains("e+10 steps of"));
+  // R = 1e-9 m for 1 s: 1e12 steps and more are refused at ENDTIM's line.
+  try {
+    choose(1e-9, 1.93e11, 1.0);
+    FAIL("not refused");
+  } catch (const pdamp::InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("*CONTROL_TERMINATION: field ENDTIM: the run would need") &&
+                             Catch::Contains("beyond the 1e+12 a double's time can count"));
   }
 }
