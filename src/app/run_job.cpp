@@ -261,8 +261,13 @@ RunOutcome run_job(const RunRequest& request) {
     schedule.close(RunEnd::Finished);
   } catch (const RunError& e) {
     progress.finish();
-    schedule.close(RunEnd::Failed);
-    log.line(std::string("Run failed: ") + e.what());
+    std::string also;
+    try {
+      schedule.close(RunEnd::Failed);
+    } catch (const RunError& closing) {  // the cause above comes first; a full disk may fail both
+      if (std::string(closing.what()) != e.what()) also = std::string("; closing the outputs: ") + closing.what();
+    }
+    log.line(std::string("Run failed: ") + e.what() + also);
     log.performance(solver, seconds_since(wall_start));
     throw;
   }

@@ -47,10 +47,15 @@ class CsvFile {
   }
   bool resumed() const { return resumed_; }
   std::ofstream& out() { return out_; }
+  /// After each row: a full disk shows as soon as the stream's buffer cannot be written out.
+  void check() const {
+    if (!out_) throw RunError("writing " + part_ + " failed (disk full?); it stays " + part_);
+  }
   void flush() {
     out_.flush();
-    if (!out_) throw RunError("writing " + part_ + " failed (disk full?)");
+    check();
   }
+  /// Renames the whole file to its final name; one that could not be written out stays `.part`.
   void close() {
     if (!out_.is_open()) return;
     flush();
@@ -84,6 +89,7 @@ class HistoryWriter : public OutputWriter {
   void write(const RunView& run) override {
     history_row(run, columns_, row_);
     write_row(file_.out(), row_);
+    file_.check();
   }
   void flush() override { file_.flush(); }
   void close(RunEnd) override { file_.close(); }
@@ -105,6 +111,7 @@ class EnergyWriter : public OutputWriter {
   void write(const RunView& run) override {
     energy_row(run, row_);
     write_row(file_.out(), row_);
+    file_.check();
   }
   void flush() override { file_.flush(); }
   void close(RunEnd) override { file_.close(); }

@@ -49,7 +49,14 @@ void OutputSchedule::flush() {
 }
 
 void OutputSchedule::close(RunEnd end) {
-  for (Entry& e : entries_) e.writer->close(end);
+  // Every writer gets its close, whatever one of them met (a full disk): the first error is thrown.
+  std::string first_error;
+  for (Entry& e : entries_) try {
+      e.writer->close(end);
+    } catch (const RunError& error) {
+      if (first_error.empty()) first_error = error.what();
+    }
+  if (!first_error.empty()) throw RunError(first_error);
 }
 
 std::vector<ScheduleEntryState> OutputSchedule::state() const {

@@ -47,7 +47,8 @@ class OutputSchedule {
   /// Writes every writer now, its counts kept: a restart's first outputs into a new folder.
   void start_new_folder(const RunView& run);
   void flush();
-  /// Closes every writer (OutputWriter::close); called once, on every way a run ends.
+  /// Closes every writer (OutputWriter::close); called once, on every way a run ends. Throws the
+  /// first RunError a writer met, after closing the others.
   void close(RunEnd end);
 
   /// Every entry's name, output count and last output time, in the order added.

@@ -299,7 +299,7 @@ std::string restart_path(const std::string& out_dir, long long index) {
 
 void write_restart(const std::string& path, const RestartData& data) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     QuietErrors quiet;
     Out o(tmp);
     const SolverState& s = data.solver;
@@ -328,6 +328,11 @@ void write_restart(const std::string& path, const RestartData& data) {
     o.doubles("schedule/last_time", last);
     o.text("schedule_names", names);  // one per line, in schedule order
     o.close();
+  } catch (const RunError&) {
+    // A full disk: the half-written copy goes (the last whole restart file stays as it was).
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
   }
   rename_into_place(tmp, path);
 }

@@ -1,5 +1,7 @@
 #include "io/whole_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +13,7 @@ void write_whole_file(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw RunError("cannot write " + temporary + ": " + std::strerror(errno));
     out << text;
     out.flush();
     if (!out) throw RunError("cannot write " + temporary + " (disk full?)");
