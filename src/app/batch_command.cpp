@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "app/batch_mpi.h"
+#include "app/batch_resume.h"
 #include "app/batch_summary.h"
 #include "app/batch_table.h"
 #include "app/run_job.h"
@@ -174,7 +175,7 @@ std::vector<BatchRowResult> rows_of_this_rank(std::size_t rows, const BatchRanks
 std::string row_line(const std::string& rank_prefix, const BatchTable& table, const BatchRowResult& r) {
   std::ostringstream line;
   line << rank_prefix << row_label(table, r.row) << ": " << status_text(r.status) << ", "
-       << format_significant(r.wall_seconds, 4) << " s";
+       << (r.kept ? "kept from an earlier batch" : format_significant(r.wall_seconds, 4) + " s");
   if (!r.message.empty()) line << ": " << r.message;
   return line.str();
 }
@@ -190,7 +191,20 @@ void run_rows(const Batch& b, const std::string& rank_prefix, std::vector<BatchR
       const std::size_t i = next++;
       if (i >= results.size()) return;
       BatchRowResult& r = results[i];
-      run_row(b.deck, b.table, r.row, b.facts[r.row], b.nodes, b.out_dir, b.force, r);
+      const std::string row_dir = b.out_dir + "/" + b.table.rows[r.row].folder;
+      const std::string key = row_result_key(b.facts[r.row].input_digest, b.nodes);
+      if (std::optional<BatchRowResult> kept = kept_row_result(row_dir, key, r.row)) {
+        kept->rank = r.rank;
+        r = *kept;
+      } else {
+        forget_row_result(row_dir);
+        run_row(b.deck, b.table, r.row, b.facts[r.row], b.nodes, b.out_dir, b.force, r);
+        try {
+          write_row_result(row_dir, key, r);
+        } catch (const RunError& e) {  // the row's outputs stand; only a later batch cannot keep it
+          r.message += (r.message.empty() ? "" : "; ") + std::string("its result file: ") + e.what();
+        }
+      }
       const std::string line = row_line(rank_prefix, b.table, r);
       const std::lock_guard<std::mutex> lock(print);
       std::cout << line << std::endl;
@@ -229,7 +243,10 @@ void write_batch_log(const std::string& path, const Batch& b, const BatchRanks& 
   for (std::size_t k = 0; k < results.size(); ++k) {
     const BatchRowResult& r = results[k];
     log << row_label(b.table, k) << ": " << status_text(r.status);
-    if (r.status != RowStatus::NotRun) log << ", " << format_significant(r.wall_seconds, 4) << " s, rank " << r.rank;
+    if (r.kept)
+      log << ", kept from an earlier batch into this folder (" << format_significant(r.wall_seconds, 4) << " s then)";
+    else if (r.status != RowStatus::NotRun)
+      log << ", " << format_significant(r.wall_seconds, 4) << " s, rank " << r.rank;
     if (!r.message.empty()) log << ": " << r.message;
     log << "\n";
   }

@@ -222,6 +222,7 @@ std::string serialize_results(const std::vector<BatchRowResult>& results) {
     for (const double e : r.energies) w.real(e);
     w.real(r.wall_seconds);
     w.integer(r.rank);
+    w.integer(r.kept ? 1 : 0);
   }
   return w.bytes();
 }
@@ -247,6 +248,7 @@ std::vector<BatchRowResult> deserialize_results(const std::string& bytes) {
     for (double& e : r.energies) e = in.real();
     r.wall_seconds = in.real();
     r.rank = static_cast<int>(in.integer());
+    r.kept = in.integer() != 0;
     results.push_back(std::move(r));
   }
   return results;

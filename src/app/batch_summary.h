@@ -33,6 +33,7 @@ struct BatchRowResult {
   /// unless the row ran to its end.
   std::vector<double> energies;
   double wall_seconds = 0.0;  ///< batch.log only
+  bool kept = false;          ///< the result of an earlier batch into the same folder (batch.log only)
   int rank = 0;               ///< the MPI rank that ran it (batch.log only)
 
   void set_energies(const EnergyLedger& e);
@@ -52,7 +53,8 @@ std::vector<int> summary_nodes(const std::vector<BatchRowFacts>& facts);
 void analyse_row_history(const BatchRowFacts& facts, const std::vector<int>& nodes, const std::string& row_dir,
                          BatchRowResult& result);
 
-/// Rows to bytes and back, exactly (numbers as shortest round-trip text), for the MPI gather.
+/// Rows to bytes and back, exactly (numbers as shortest round-trip text), for the MPI gather and the
+/// rows' result files (app/batch_resume.h). Throws InputError on bytes that are not such rows.
 std::string serialize_results(const std::vector<BatchRowResult>& results);
 std::vector<BatchRowResult> deserialize_results(const std::string& bytes);
 

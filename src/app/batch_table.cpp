@@ -50,6 +50,7 @@ std::string row_folder(std::size_t row_number) {
 
 BatchRowFacts facts_of(const Model& model) {
   BatchRowFacts facts;
+  facts.input_digest = model.input_digest;
   for (const HistoryNode& h : model.outputs.history_nodes) facts.history_nodes.push_back(h.node);
   facts.history_written = model.outputs.history_interval > 0 && !model.outputs.history_nodes.empty();
   if (!model.sine_loads.empty())

@@ -34,6 +34,7 @@ struct BatchRowFacts {
   /// A free decay that starts when the last prescribed motion ends (its DEATH time: a structure
   /// held while the particles settle, then released); 0 when nothing holds it.
   double free_after = 0.0;
+  std::string input_digest;  ///< Model::input_digest: what a result kept from an earlier batch must match
 };
 
 /// Reads PARAMS.csv: the first non-blank line is the header, each further non-blank line a row

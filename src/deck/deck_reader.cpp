@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/fnv_hash.h"
 #include "core/text.h"
 #include "deck/card_parser.h"
 #include "deck/keyword_table.h"
@@ -51,6 +52,12 @@ void define_parameters(const KeywordBlock& block, const KeywordSpec& spec, Param
 
 Model read_deck(const std::string& deck_path, const DeckOptions& options) {
   const std::vector<KeywordBlock> blocks = read_keyword_blocks(deck_path);
+  Fnv1a digest;
+  for (const KeywordBlock& block : blocks) {
+    digest.text(block.keyword);
+    for (const DeckLine& line : block.lines) digest.text(line.text);
+  }
+  for (const auto& [name, value] : options.overrides) digest.text(name).text(value);
 
   // Every keyword must be known before anything else is read.
   for (const KeywordBlock& block : blocks) {
@@ -71,6 +78,7 @@ Model read_deck(const std::string& deck_path, const DeckOptions& options) {
 
   ModelBuilder builder(deck_path);
   builder.model().parameters = parameters.resolved_all();
+  builder.model().input_digest = digest.hex();
 
   std::map<std::string, SourceLocation> seen_unique;
   for (const KeywordBlock& block : blocks) {

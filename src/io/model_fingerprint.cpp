@@ -1,35 +1,17 @@
 #include "io/model_fingerprint.h"
 
 #include <algorithm>
-#include <cstdint>
-#include <cstdio>
 #include <sstream>
 #include <vector>
 
+#include "core/fnv_hash.h"
 #include "core/text.h"
 #include "model/model.h"
 
 namespace pdamp {
 namespace {
 
-/// FNV-1a over the bytes of values, in order.
-class Hash {
- public:
-  template <typename T>
-  Hash& add(const T& v) {
-    const unsigned char* p = reinterpret_cast<const unsigned char*>(&v);
-    for (size_t k = 0; k < sizeof v; ++k) h_ = (h_ ^ p[k]) * 1099511628211ull;
-    return *this;
-  }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h_));
-    return text;
-  }
-
- private:
-  std::uint64_t h_ = 14695981039346656037ull;
-};
+using Hash = Fnv1a;
 
 std::vector<std::pair<std::string, std::string>> parse_facts(const std::string& facts) {
   std::vector<std::pair<std::string, std::string>> m;

@@ -24,6 +24,7 @@ struct Units {
 class Model {
  public:
   std::string deck_path;
+  std::string input_digest;  ///< a hash of every keyword line read (includes expanded) and the -D overrides
   std::string title;
   Units units;
 

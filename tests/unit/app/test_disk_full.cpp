@@ -44,8 +44,8 @@ TEST_CASE("disk full: the run stops with exit 1, its CSV stays .part, its restar
   const fs::path full = dir / "full", cut = dir / "cut";
   REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
   // No file may pass 400 KB: history.csv reaches it a third of the way.
-  const std::string command = "bash -c 'trap \"\" XFSZ; ulimit -f 400; exec " + quoted(PDAMP_BINARY) + " run " +
-                              deck + " -o " + cut.string() + "' > " + (dir / "out.txt").string() + " 2> " +
+  const std::string command = "bash -c 'trap \"\" XFSZ; ulimit -f 400; exec " + quoted(PDAMP_BINARY) + " run " + deck +
+                              " -o " + cut.string() + "' > " + (dir / "out.txt").string() + " 2> " +
                               (dir / "err.txt").string();
   const int raw = std::system(command.c_str());
   REQUIRE(WIFEXITED(raw));
