@@ -55,7 +55,8 @@ std::set<int> ended_rows(const fs::path& out) {
 
 }  // namespace
 
-TEST_CASE("batch resume: killed twice with kill -9 and run again, no row is lost or run twice", "[app][batch][signal]") {
+TEST_CASE("batch resume: killed twice with kill -9 and run again, no row is lost or run twice",
+          "[app][batch][signal]") {
   TempDir dir;
   const std::string deck = dir.write("shaken.k", kDeck), params = dir.write("params.csv", table());
   const fs::path calm = dir / "calm", killed = dir / "killed";
