@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
+#include "io/output_folder.h"
 #include "io/whole_file.h"
 #include "post/csv_table.h"
 #include "post/frf.h"
@@ -143,6 +144,7 @@ int frf_command(const CommandLine& cl) {
   if (cl.has_option("--measured") && !fs::is_regular_file(measured))
     throw InputError("--measured " + measured + ": no such file");
 
+  for (const std::string& dir : cl.positional) refuse_unowned_outputs(dir, frf_outputs_layout());
   std::vector<SweepFrf> runs;
   for (const std::string& dir : cl.positional) runs.push_back(analyse(dir, node, dof));
   viz::PlotSpec spec;  // read --measured before writing anything, so that a bad file writes nothing

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "deck/deck_reader.h"
+#include "io/output_folder.h"
 #include "model/model_summary.h"
 #include "solver/time_step.h"
 #include "viz/render.h"
@@ -90,6 +91,7 @@ int render(const CommandLine& cl) {
   if (cl.positional.size() != 1) throw InputError("render: give exactly one output folder (pdamp render OUTDIR)");
   viz::RenderOptions options;
   options.out_dir = cl.positional[0];
+  refuse_unowned_outputs(options.out_dir, render_outputs_layout());
   if (cl.has_option("--every")) {
     const auto every = parse_real(cl.option("--every"));
     if (!every || *every < 1 || *every > 1e9 || *every != static_cast<int>(*every))

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/text.h"
+#include "io/output_folder.h"
 #include "io/whole_file.h"
 #include "post/csv_table.h"
 #include "post/history_signal.h"
@@ -226,6 +227,7 @@ void write_plots(const RingdownRequest& q, const std::string& column, const post
 int ringdown_command(const CommandLine& cl) {
   const RingdownRequest q = parse_request(cl);
   const std::string history = history_path(q.dir);
+  refuse_unowned_outputs(q.dir, ringdown_outputs_layout());
   RingdownSource source;
   source.node = chosen_node(cl, history);
   source.dof = cl.has_option("--dof") ? cl.whole_number("--dof") : post::most_moving_dof(history, source.node);

@@ -86,9 +86,28 @@ std::string marker_text(const FolderLayout& layout) {
   return text;
 }
 
+const FolderLayout kRenderOutputs{{}, {{"render", &kRenderLayout}}};
+const FolderLayout kRingdownOutputs{{"(ringdown|damping_vs_amplitude)\\.(csv|png)" + kInProgress}, {}};
+const FolderLayout kFrfOutputs{{"frf\\.(csv|png)" + kInProgress}, {}};
+
 }  // namespace
 
 const FolderLayout& run_folder_layout() { return kRunLayout; }
+const FolderLayout& render_outputs_layout() { return kRenderOutputs; }
+const FolderLayout& ringdown_outputs_layout() { return kRingdownOutputs; }
+const FolderLayout& frf_outputs_layout() { return kFrfOutputs; }
+
+void refuse_unowned_outputs(const std::string& dir, const FolderLayout& layout) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec) || marked(dir)) return;
+  FolderContents contents;
+  survey(dir, layout, "", contents);
+  contents.outputs.insert(contents.outputs.end(), contents.blocking.begin(), contents.blocking.end());
+  if (!contents.outputs.empty())
+    throw InputError(dir + " is not a pdamp output folder (it has no " + std::string(kOutputMarker) + ") and holds " +
+                     listed(contents.outputs) +
+                     " under the names pdamp would write: pdamp never replaces files it did not write; move them");
+}
 
 FolderLayout batch_folder_layout(const std::vector<std::string>& row_folders) {
   FolderLayout layout{{"pdamp\\.outputs" + kInProgress, "batch\\.log", "summary\\.csv" + kInProgress}, {}};

@@ -29,4 +29,14 @@ FolderLayout batch_folder_layout(const std::vector<std::string>& row_folders);
 /// `force` accepts such files beside the outputs, but never one under an output's name.
 void claim_output_folder(const std::string& dir, const FolderLayout& layout, bool force);
 
+/// For the commands that add to a run's folder (`render`, `frf`, `ringdown`): in a folder without
+/// the marker, a file already under one of `layout`'s names is not pdamp's, and throws InputError
+/// naming it; a marked folder, or one without such files, passes.
+void refuse_unowned_outputs(const std::string& dir, const FolderLayout& layout);
+
+/// The names of those commands' outputs.
+const FolderLayout& render_outputs_layout();
+const FolderLayout& ringdown_outputs_layout();
+const FolderLayout& frf_outputs_layout();
+
 }  // namespace pdamp

@@ -17,8 +17,8 @@ TEST_CASE("run failures: an impact at 400 x VMAX overlaps past the limit and sto
   };
   DeckRun at_vmax(impact("0.5"));
   while (!at_vmax->finished()) at_vmax->step();  // the speed the step is made for: no complaint
-  CHECK(at_vmax.v(2).z() > 0.0);                  // it bounced
-  DeckRun fast(impact("200.0"));  // Hertz: 13 % of the radius
+  CHECK(at_vmax.v(2).z() > 0.0);                 // it bounced
+  DeckRun fast(impact("200.0"));                 // Hertz: 13 % of the radius
   try {
     while (!fast->finished()) fast->step();
     FAIL("the run went to its end");

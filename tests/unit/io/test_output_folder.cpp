@@ -147,3 +147,25 @@ TEST_CASE("output folder: pdamp batch refuses a folder of the user's before any 
   CHECK(fs::is_regular_file(dir / "out" / pdamp::kOutputMarker));
   CHECK(run_pdamp(batch, dir.path()).status == 0);  // again: every file there is pdamp's
 }
+
+TEST_CASE("output folder: render, frf and ringdown never replace a file of theirs in a folder pdamp did not mark",
+          "[io][output_folder][app]") {
+  TempDir dir;
+  const std::string deck = dir.write("drop.k", kDeck);
+  const fs::path out = dir / "out";
+  REQUIRE(run_pdamp("run " + deck + " -o " + out.string(), dir.path()).status == 0);
+  fs::remove(out / pdamp::kOutputMarker);  // as a folder of an older pdamp, or copied by hand
+  dir.write("out/ringdown.png", "my plot");
+  dir.write("out/frf.csv", "my table");
+  dir.write("out/render/frame_000000.png", "my frame");
+  for (const std::string command : {"ringdown", "frf", "render"}) {
+    const auto r = run_pdamp(command + " " + out.string(), dir.path());
+    INFO(command << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("is not a pdamp output folder") &&
+                          Catch::Contains("pdamp never replaces files it did not write"));
+  }
+  CHECK(read_file(out / "ringdown.png") == "my plot");
+  CHECK(read_file(out / "frf.csv") == "my table");
+  CHECK(read_file(out / "render/frame_000000.png") == "my frame");
+}
