@@ -34,12 +34,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The outputs of schedule entry `name` that the run folder's files hold, or `missing`.
+long long written_of(const std::vector<ScheduleEntryState>& entries, const std::string& name, long long missing) {
+  for (const ScheduleEntryState& e : entries)
+    if (e.name == name) return e.written;
+  return missing;
+}
+
 /// The outputs of `name` that the run folder's files hold at the restart, or -1 (fresh files).
 long long resume_count(const RestartData* restart, const std::string& name) {
-  if (!restart) return -1;
-  for (const ScheduleEntryState& e : restart->schedule)
-    if (e.name == name) return e.written;
-  return -1;
+  return restart ? written_of(restart->schedule, name, -1) : -1;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -168,10 +172,7 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
 [[noreturn]] void stop_on_signal(int signal, ExplicitSolver& solver, OutputSchedule& schedule, RunLog& log,
                                  Progress& progress, const std::string& out_dir, const ModelFingerprint& fingerprint,
                                  double wall_seconds) {
-  long long restart_files = 0;
-  for (const ScheduleEntryState& e : schedule.state())
-    if (e.name == "restart") restart_files = e.written;
-  const std::string path = restart_path(out_dir, restart_files);
+  const std::string path = restart_path(out_dir, written_of(schedule.state(), "restart", 0));
   write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
   progress.finish();
   schedule.close(RunEnd::Interrupted);
@@ -183,22 +184,16 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
   throw RunInterrupted("stopped by " + name + " at " + when + "; continue with --restart " + path, 128 + signal);
 }
 
+/// The folder that holds the --restart file.
+std::string restart_folder(const RunRequest& request) {
+  const fs::path folder = fs::path(request.restart).parent_path();
+  return folder.empty() ? "." : folder.string();
+}
+
 /// Where the outputs go: -o, else the folder of the restart file continued, else beside the deck.
 std::string output_folder(const RunRequest& request) {
   if (!request.out_dir.empty()) return request.out_dir;
-  if (!request.restart.empty()) {
-    const fs::path folder = fs::path(request.restart).parent_path();
-    return folder.empty() ? "." : folder.string();
-  }
-  return default_output_dir(request.deck);
-}
-
-/// True when `out_dir` is the folder that holds the restart file (the run continues in its files).
-bool continues_in_place(const RunRequest& request, const std::string& out_dir) {
-  std::error_code ec;
-  fs::path folder = fs::path(request.restart).parent_path();
-  if (folder.empty()) folder = ".";
-  return fs::equivalent(folder, out_dir, ec);
+  return request.restart.empty() ? default_output_dir(request.deck) : restart_folder(request);
 }
 
 }  // namespace
@@ -217,14 +212,14 @@ RunOutcome run_job(const RunRequest& request) {
   outcome.out_dir = output_folder(request);
   const std::string& out_dir = outcome.out_dir;
   // A restart into another folder starts a new output set there, its first outputs at the restart.
-  const bool in_place = restart && continues_in_place(request, out_dir);
+  std::error_code ec;
+  const bool in_place = restart && fs::equivalent(restart_folder(request), out_dir, ec);
   claim_output_folder(out_dir, run_folder_layout(), request.force);
   RunLog log(out_dir + "/pdamp.log", in_place);
   log_run_setup(log, request, solver, step, restart != nullptr);
   if (restart && !in_place)
     log.line("Outputs: a new set in this folder, from t = " + format_real(solver.time()) +
-             " (their first row); the run's earlier outputs stay in " +
-             fs::path(request.restart).parent_path().string());
+             " (their first row); the run's earlier outputs stay in " + restart_folder(request));
   write_sweep_table(model, out_dir + "/sweep.csv");
   OutputSchedule schedule;
   add_writers(schedule, model, out_dir, fingerprint, in_place ? restart.get() : nullptr);

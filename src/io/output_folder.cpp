@@ -34,26 +34,26 @@ struct FolderContents {
   std::vector<std::string> others;    ///< anything else (a folder pdamp does not write counts once)
 };
 
-bool matches(const std::string& name, const std::string& expression) {
-  return std::regex_match(name, std::regex(expression));
-}
-
 void survey(const fs::path& dir, const FolderLayout& layout, const std::string& prefix, FolderContents& contents) {
   std::error_code ec;
   std::vector<fs::directory_entry> entries;
   for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) entries.push_back(e);
   if (ec) throw RunError("cannot list the output folder " + dir.string() + ": " + ec.message());
   std::sort(entries.begin(), entries.end());  // the message lists them in one order everywhere
+  // Compiled once a folder: a run's frames/ may hold tens of thousands of files.
+  std::vector<std::regex> files, folders;
+  for (const std::string& expression : layout.files) files.emplace_back(expression);
+  for (const auto& f : layout.folders) folders.emplace_back(f.first);
   for (const fs::directory_entry& e : entries) {
     const std::string name = e.path().filename().string();
     const bool link = e.is_symlink(ec), folder = !link && e.is_directory(ec), file = !link && e.is_regular_file(ec);
-    const auto inner = std::find_if(layout.folders.begin(), layout.folders.end(),
-                                    [&](const auto& f) { return matches(name, f.first); });
-    const bool output_name = std::any_of(layout.files.begin(), layout.files.end(),
-                                         [&](const std::string& expression) { return matches(name, expression); });
-    if (inner != layout.folders.end() && folder)
-      survey(e.path(), *inner->second, prefix + name + "/", contents);
-    else if (inner != layout.folders.end() || (output_name && !file))
+    const auto match = [&](const std::regex& expression) { return std::regex_match(name, expression); };
+    const auto inner = std::find_if(folders.begin(), folders.end(), match);
+    const bool output_name = std::any_of(files.begin(), files.end(), match);
+    if (inner != folders.end() && folder)
+      survey(e.path(), *layout.folders[static_cast<size_t>(inner - folders.begin())].second, prefix + name + "/",
+             contents);
+    else if (inner != folders.end() || (output_name && !file))
       contents.blocking.push_back(prefix + name);
     else if (output_name)
       contents.outputs.push_back(prefix + name);
