@@ -7,7 +7,7 @@
 #       the resident memory near the start and at the end, the peak, and the ledger's e_balance.
 #   scripts/soak.sh batch [ROWS] [KILLS] [SEED]
 #       A batch of ROWS rows (default 50) of input_decks/studies/soak/shaken_box.k, killed with
-#       kill -9 at KILLS random moments (default 8) and run again each time until it ends, against
+#       kill -9 KILLS times (default 8) at random moments and run again each time until it ends, against
 #       the same batch undisturbed: every row's outputs and summary.csv must be the same bytes, and
 #       every row must have run to its end exactly once over all the invocations.
 set -euo pipefail
@@ -56,24 +56,25 @@ soak_batch() {
   calm_seconds=$(awk -v a="$calm_start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
   echo "undisturbed: $calm_seconds s"
   RANDOM=$seed
-  local k=0 status
-  while :; do
+  local k=0 done_kills=0 status
+  while [ "$done_kills" -lt "$kills" ]; do
     k=$((k + 1))
-    if [ "$k" -le "$kills" ]; then
-      "$pdamp" batch "$deck" --table "$table" -j 2 -o "$root/killed" > "$root/invocations/$k.txt" 2>&1 &
-      local pid=$!
-      # A random moment within the first half of what the undisturbed batch took.
-      sleep "$(awk -v r=$RANDOM -v t="$calm_seconds" 'BEGIN { printf "%.2f", 0.1 + 0.5 * t * r / 32767 }')"
-      kill -9 "$pid" 2> /dev/null || true
-      wait "$pid" && status=0 || status=$?
-      echo "invocation $k: killed (status $status), rows ended so far: $(ls "$root"/killed/row_*/batch_row.txt 2> /dev/null | wc -l)"
-      [ "$status" = 0 ] && break
-    else
-      "$pdamp" batch "$deck" --table "$table" -j 2 -o "$root/killed" > "$root/invocations/$k.txt"
-      echo "invocation $k: ran to its end"
-      break
-    fi
+    "$pdamp" batch "$deck" --table "$table" -j 2 -o "$root/killed" > "$root/invocations/$k.txt" 2>&1 &
+    local pid=$!
+    # A random moment within the first quarter of what the undisturbed batch took.
+    sleep "$(awk -v r=$RANDOM -v t="$calm_seconds" 'BEGIN { printf "%.2f", 0.05 + 0.25 * t * r / 32767 }')"
+    kill -9 "$pid" 2> /dev/null || true
+    wait "$pid" && status=0 || status=$?
+    echo "invocation $k: status $status, rows ended so far: $(ls "$root"/killed/row_*/batch_row.txt 2> /dev/null | wc -l)"
+    [ "$status" = 0 ] && break
+    done_kills=$((done_kills + 1))
   done
+  if [ "${status:-1}" != 0 ]; then
+    k=$((k + 1))
+    "$pdamp" batch "$deck" --table "$table" -j 2 -o "$root/killed" > "$root/invocations/$k.txt"
+    echo "invocation $k: ran to its end"
+  fi
+  echo "killed $done_kills times with kill -9"
   local bad=0
   cmp -s "$root/calm/summary.csv" "$root/killed/summary.csv" || { echo "summary.csv differs"; bad=1; }
   for dir in "$root"/calm/row_*; do
