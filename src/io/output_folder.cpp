@@ -118,9 +118,9 @@ void claim_output_folder(const std::string& dir, const FolderLayout& layout, boo
                        kOutputMarker + ") under the names of its outputs: " + listed(contents.outputs) +
                        "; pdamp never replaces them, even with --force: move them, or give -o another folder");
     if (!contents.others.empty() && !force)
-      throw InputError("the output folder " + dir + " holds " + std::to_string(contents.others.size()) +
-                       " entr" + (contents.others.size() == 1 ? "y" : "ies") + " that pdamp did not write: " +
-                       listed(contents.others) +
+      throw InputError("the output folder " + dir + " holds " + std::to_string(contents.others.size()) + " entr" +
+                       (contents.others.size() == 1 ? "y" : "ies") +
+                       " that pdamp did not write: " + listed(contents.others) +
                        "; give -o a new or empty folder, or add --force to write pdamp's outputs beside them "
                        "(they stay untouched)");
   }

@@ -13,7 +13,7 @@ inline constexpr const char* kOutputMarker = "pdamp.outputs";
 /// The names pdamp writes in a folder: a run's folder, or a batch's (its own files and a run's
 /// folder per row).
 struct FolderLayout {
-  std::vector<std::string> files;  ///< regular expressions of file names
+  std::vector<std::string> files;                                    ///< regular expressions of file names
   std::vector<std::pair<std::string, const FolderLayout*>> folders;  ///< folder name expression, its layout
 };
 

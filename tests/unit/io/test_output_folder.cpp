@@ -1,11 +1,10 @@
 // Output folders belong to their owner (issue 12 item 1): pdamp writes into a new or empty folder,
 // or one marked as an earlier pdamp run's, and never replaces or removes a file it did not write.
-#include "io/output_folder.h"
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 
 #include "core/error.h"
+#include "io/output_folder.h"
 #include "support/run_binary.h"
 #include "support/temp_deck.h"
 
@@ -21,7 +20,8 @@ namespace {
 
 // Four spheres dropping in a box on a grounded spring, every output on.
 const char* kDeck =
-    "*KEYWORD\n*PARAMETER\nR G, -9.81\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, 1.0\n"
+    "*KEYWORD\n*PARAMETER\nR G, -9.81\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, "
+    "1.0\n"
     "*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n"
     "*MAT_RIGID\n2, 7860.0, 0.0, 0.0\n*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, 0, 2\n"
     "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 4, 0.001, 7\n"
@@ -64,7 +64,7 @@ TEST_CASE("output folder: what pdamp did not write is refused by name; --force w
   dir.write("mine/thesis.tex", "my thesis");
   CHECK(refused_naming(mine, false, "1 entry that pdamp did not write: thesis.tex"));
   CHECK_FALSE(fs::exists(fs::path(mine) / pdamp::kOutputMarker));  // refused: nothing written
-  claim_output_folder(mine, run_folder_layout(), true);             // --force: beside it
+  claim_output_folder(mine, run_folder_layout(), true);            // --force: beside it
   CHECK(read_file(fs::path(mine) / "thesis.tex") == "my thesis");
 
   // Unmarked, a file under an output's name is never replaced, even with --force.
@@ -114,8 +114,8 @@ TEST_CASE("output folder: pdamp run refuses a folder of the user's (exit 2, ever
   fs::rename(mydir / "frames/particles_000001.vtp", dir / "frame.vtp");
   auto r = run_pdamp(run, dir.path());
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Catch::Contains("holds 1 entry that pdamp did not write: thesis.tex") &&
-                        Catch::Contains("--force"));
+  CHECK_THAT(r.err,
+             Catch::Contains("holds 1 entry that pdamp did not write: thesis.tex") && Catch::Contains("--force"));
   r = run_pdamp(run + " --force", dir.path());
   REQUIRE(r.status == 0);
   CHECK(read_file(mydir / "thesis.tex") == "chapter 1");
