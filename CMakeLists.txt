@@ -13,6 +13,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(PDAMP_NATIVE "Tune for this machine's CPU (-march=native); never for shipped builds" OFF)
 option(PDAMP_MPI "Build the MPI parts (batch rows shared among ranks)" ON)
 option(PDAMP_TESTS "Build the tests" ON)
+option(PDAMP_SANITIZE "Build every pdamp target with AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/)" OFF)
+option(PDAMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; build-fuzz/)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(METIS REQUIRED)
@@ -38,6 +40,23 @@ target_compile_options(pdamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(PDAMP_NATIVE)
   target_compile_options(pdamp_warnings INTERFACE -march=native)
 endif()
+# Every pdamp target links pdamp_warnings, so the sanitizers reach all of our code (not the
+# dependencies). A report stops the process, so that ctest sees it as a failure.
+if(PDAMP_SANITIZE)
+  set(pdamp_sanitizers -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_compile_options(pdamp_warnings INTERFACE ${pdamp_sanitizers})
+  target_link_options(pdamp_warnings INTERFACE ${pdamp_sanitizers})
+endif()
+# The libraries get libFuzzer's coverage hooks without its main(); tests/fuzz links the targets
+# with -fsanitize=fuzzer.
+if(PDAMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PDAMP_FUZZ needs clang (scripts/fuzz.sh configures clang-14)")
+  endif()
+  target_compile_options(pdamp_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(pdamp_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(viz)
@@ -47,4 +66,8 @@ if(PDAMP_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(PDAMP_FUZZ)
+  enable_testing()  # the fuzz build replays tests/fuzz/regressions through ctest
+  add_subdirectory(tests/fuzz)
 endif()
