@@ -34,7 +34,8 @@ seed_decks() {
   while IFS= read -r -d '' f; do
     cp "$f" "$out/$(printf '%04d' $n)_$(basename "$f")"
     n=$((n + 1))
-  done < <(find input_decks tests/data tests/regression/decks -name '*.k' -print0 | sort -z)
+  # Not the memory benchmark: its million spheres take longer than -timeout under ASan by design.
+  done < <(find input_decks tests/data tests/regression/decks -name '*.k' -not -name 'memory_*' -print0 | sort -z)
   # The deck snippets of the keyword manual: every code block with a keyword line, made a deck.
   awk -v out="$out" '
     /^```/ { if (inside) { if (keywords) { f = sprintf("%s/manual_%03d.k", out, ++k);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -181,8 +182,14 @@ void validate_generations(Model& m) {
     if (!m.cavity(g.cavity))
       fail(g.where, "PARTICLE_GENERATE", "CAVID", id_text("cavity", g.cavity) + " is not defined");
     if (g.radius_max < g.radius) fail(g.where, "PARTICLE_GENERATE", "RADMAX", "must be >= RADIUS");
-    if (g.first_node == 0) g.first_node = largest + 1;
-    const int last = g.first_node + g.count - 1;
+    // Node ids are ints: a range that would run past the largest one is refused, never wrapped.
+    const long long first = g.first_node == 0 ? largest + 1LL : g.first_node;
+    if (g.count > 0 && first + g.count - 1 > std::numeric_limits<int>::max())
+      fail(g.where, "PARTICLE_GENERATE", "NID0",
+           "generated node ids " + std::to_string(first) + ".." + std::to_string(first + g.count - 1) +
+               " run past the largest node id, " + std::to_string(std::numeric_limits<int>::max()));
+    if (first <= std::numeric_limits<int>::max()) g.first_node = static_cast<int>(first);
+    const int last = static_cast<int>(first + g.count - 1);  // fits: checked above, or count 0
     for (const Node& n : m.nodes)
       if (n.id >= g.first_node && n.id <= last && g.count > 0)
         fail(g.where, "PARTICLE_GENERATE", "NID0",

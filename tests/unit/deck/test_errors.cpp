@@ -477,6 +477,16 @@ TEST_CASE("deck errors: a generated sphere larger than its cavity", "[deck][erro
                {"generated_sphere_too_large.k", 22, "PARTICLE_GENERATE", "RADIUS", "does not fit in cavity 1"});
 }
 
+// The id arithmetic overflowed int and wrapped (UBSan, under the fuzz_deck target of tests/fuzz).
+TEST_CASE("deck errors: generated node ids that would run past the largest int", "[deck][errors]") {
+  expect_error("generated_ids_past_largest.k",
+               {"generated_ids_past_largest.k", 23, "PARTICLE_GENERATE", "NID0",
+                "generated node ids 2147483647..2147483648 run past the largest node id, 2147483647"});
+  expect_error("generated_ids_after_largest_node.k",
+               {"generated_ids_after_largest_node.k", 23, "PARTICLE_GENERATE", "NID0",
+                "generated node ids 2147483648..2147483648 run past the largest node id"});
+}
+
 TEST_CASE("deck errors: a generated radius range whose RADMAX does not fit", "[deck][errors]") {
   expect_error("generated_radmax_too_large.k",
                {"generated_radmax_too_large.k", 19, "PARTICLE_GENERATE", "RADMAX", "does not fit in cavity 1"});

@@ -1,0 +1,26 @@
+*KEYWORD
+$ A generated sphere after node 2147483647 (NID0 0: after the largest node id) has no id left.
+*NODE
+2147483647, 0.0, 0.0, 0.0
+*ELEMENT_MASS
+1, 2147483647, 1.0
+*MAT_RIGID
+         1       1.0
+*MAT_ELASTIC
+         2      7.86   1.93e12      0.29
+*PART
+wall
+         1         0         1
+spheres
+         2         0         2
+*CAVITY_CYLINDER
+$ cavid, nid, pid, xc, yc, zc, ax, ay, az
+1, 2147483647, 1, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0
+$ d, l
+1.0, 2.0
+*PARTICLE_GENERATE
+$#     pid     cavid         n    radius      seed
+         2         1         1       0.1         1
+*CONTROL_TERMINATION
+       1.0
+*END
