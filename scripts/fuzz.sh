@@ -61,7 +61,11 @@ short_run() {
     mkdir -p "$run_outputs"
     return 0
   fi
-  "$pdamp" run input_decks/examples/outputs.k -o "$run_outputs" > "$build/seed_run.log" 2>&1 ||
+  # The example runs 1 s of simulated time (minutes under ASan): 2 ms, a restart file every 0.5 ms.
+  awk '/^\*/ { key = $1 } !/^[*$]/ && key != "" {
+         if (key == "*CONTROL_TERMINATION") $0 = "0.002"; if (key == "*DATABASE_RESTART") $0 = "0.0005"; key = "" }
+       { print }' input_decks/examples/outputs.k > "$build/seed_run.k"
+  "$pdamp" run "$build/seed_run.k" -o "$run_outputs" > "$build/seed_run.log" 2>&1 ||
     echo "fuzz: the seed run failed (see $build/seed_run.log)" >&2
 }
 
@@ -102,7 +106,12 @@ for t in "${targets[@]}"; do
   log=$build/fuzz_$t.log
   # A timeout or out-of-memory input is a finding: extreme values must get an answer in bounded time.
   set +e
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
+  asan=detect_leaks=1 lsan=""
+  # libhdf5 checks its allocations: a damaged header's huge size is its error to report, not a crash.
+  # Its leaks on damaged headers are suppressed (tests/fuzz/lsan_restart.supp says why).
+  [ "$t" = restart ] && asan=detect_leaks=1:allocator_may_return_null=1:fast_unwind_on_malloc=0 &&
+    lsan=suppressions=$root/tests/fuzz/lsan_restart.supp
+  ASAN_OPTIONS=${ASAN_OPTIONS:-$asan} LSAN_OPTIONS=${LSAN_OPTIONS:-$lsan} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
     "$binary" "${mode[@]}" "${dict[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -max_len=$max_len -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "$seeds" > "$log" 2>&1
   rc=$?

@@ -131,6 +131,13 @@ class In {
     if (rank != (cols ? 2 : 1) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
         (cols && dims[1] != cols))
       fail(name + " has the wrong shape");
+    // The shape comes from the file: pdamp writes every dataset whole and uncompressed, so one that
+    // claims more values than the file stores for it is damaged, and must not size an allocation.
+    const hsize_t row_bytes = H5Dget_storage_size(set.get()) / (cols ? cols : 1);
+    h5::Handle stored(H5Dget_type(set.get()), H5Tclose);
+    const size_t value_size = stored.valid() ? H5Tget_size(stored.get()) : 0;
+    if (dims[0] > 0 && (value_size == 0 || dims[0] > row_bytes / value_size))
+      fail(name + " claims more values than the file holds");
     std::vector<T> v(static_cast<size_t>(dims[0]) * (cols ? cols : 1));
     if (!v.empty() && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
       fail(name + " cannot be read");
@@ -204,6 +211,11 @@ class In {
     h5::Handle stored(H5Aget_type(attr.get()), H5Tclose);
     if (H5Tget_class(stored.get()) != H5T_STRING) fail("attribute " + name + " is not text");
     const size_t size = H5Tget_size(stored.get());
+    // One string, as pdamp writes it: H5Aread fills every element the attribute's space holds.
+    h5::Handle space(H5Aget_space(attr.get()), H5Sclose);
+    if (!space.valid() || H5Sget_simple_extent_npoints(space.get()) != 1 || size == 0 ||
+        H5Aget_storage_size(attr.get()) < size)
+      fail("attribute " + name + " is not one text");
     h5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(type.get(), size);
     std::string value(size, '\0');

@@ -3,7 +3,7 @@
 # CMakeLists.txt); each target here adds libFuzzer's main. Only the restart target links pdamp_io
 # and with it VTK: the deck, table and CSV targets do without.
 function(pdamp_fuzz_target name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${name}.cpp ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -14,13 +14,18 @@ function(pdamp_fuzz_target name)
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   if(EXISTS ${regressions})
     add_test(NAME "fuzz replay: ${name}" COMMAND ${name} -runs=0 ${regressions})
+    if(ARG_ENVIRONMENT)
+      set_tests_properties("fuzz replay: ${name}" PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+    endif()
   endif()
   add_dependencies(pdamp_fuzz_targets ${name})
 endfunction()
 
 add_custom_target(pdamp_fuzz_targets)
 pdamp_fuzz_target(fuzz_deck LINK pdamp_deck pdamp_solver)
-pdamp_fuzz_target(fuzz_restart LINK pdamp_io)
+# As scripts/fuzz.sh runs it: libhdf5's own allocation failures and leaks on damaged files are its own.
+pdamp_fuzz_target(fuzz_restart LINK pdamp_io ENVIRONMENT
+  "ASAN_OPTIONS=allocator_may_return_null=1:fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_restart.supp")
 pdamp_fuzz_target(fuzz_measured_csv LINK pdamp_post)
 # src/app is compiled into the executable only, so the table reader comes in as a source.
 set(app_root ${PROJECT_BINARY_DIR}/include_roots/app)

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
+#include "core/error.h"
 #include "io/restart_writer.h"
 #include "support/run_binary.h"
 #include "support/signal_run.h"
@@ -138,6 +139,20 @@ TEST_CASE("restart: a file whose history slots or indices do not fit is refused 
   // The file itself, untouched, still continues.
   CHECK(run_pdamp("run " + deck + " -o " + (dir.path() / "a").string() + " --restart " + good.string(), dir.path())
             .status == 0);
+}
+
+// Two damaged files that fuzz_restart (tests/fuzz) made from real ones: a dataset whose shape asks for
+// more values than a vector can hold (std::length_error escaped the reader), and one of 8 GB (the
+// reader allocated it before HDF5 found the data missing). Both hold a few kilobytes.
+TEST_CASE("restart: a dataset that claims more values than the file holds is refused before any allocation",
+          "[restart][io]") {
+  for (const char* name : {"shape_past_max_size.h5", "shape_of_8_gb.h5"}) {
+    INFO(name);
+    const std::string file = std::string(PDAMP_TEST_DATA) + "/restart/" + name;
+    REQUIRE(fs::file_size(file) < 65536);
+    CHECK_THROWS_AS(pdamp::read_restart(file), pdamp::InputError);
+    CHECK_THROWS_WITH(pdamp::read_restart(file), Catch::Contains("claims more values than the file holds"));
+  }
 }
 
 namespace {
