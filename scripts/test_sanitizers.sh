@@ -21,7 +21,12 @@ cmake --build build-asan -j2
 echo "sanitizers: build-asan built in $((SECONDS - start)) s"
 start=$SECONDS
 # Everything runs 2-5 times slower under the sanitizers: more time per test than ctest's default.
-ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500
+# The tests whose processes render (VTK through Mesa under Xvfb) end with 2 x 56 bytes leaked by the
+# OpenGL driver that VTK loads and unloads again: LSan cannot name a module gone by exit, so no
+# suppression can match it. They run with ASan and UBSan but without leak detection.
+rendering='frf of a stepped sweep|ring-down of a linear free decay|^plot: |^plot command: (columns|pdamp frf)|^render: (with no display|--every)'
+ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$rendering"
+ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -R "$rendering"
 echo "sanitizers: suite passed in $((SECONDS - start)) s"
 
 start=$SECONDS
