@@ -21,15 +21,9 @@ using pdamp::test::TempDir;
 
 namespace {
 
-// Ten spheres shaken in a box, gravity G, 0.02 s: a few tenths of a second a row.
-const char* kDeck =
-    "*KEYWORD\n*PARAMETER\nR G, -2000.0\n*NODE\n1\n*ELEMENT_MASS\n1, 1, 0.05\n"
-    "*ELEMENT_SPRING_GROUND\n1, 1, 3, 2.0e4, 1.0\n*BOUNDARY_SPC_NODE\n1, 0, 1, 1, 0, 1, 1, 1\n"
-    "*MAT_ELASTIC\n1, 7860.0, 1.93e11, 0.29\n*MAT_RIGID\n2, 7860.0\n*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, 0, 2\n"
-    "*CAVITY_BOX\n1, 1, 2, 0, 0, 0, 0.01, 0.01, 0.02\n*PARTICLE_GENERATE\n1, 1, 10, 0.001, 7\n"
-    "*CONTACT_PARTICLE\n0.3, 0.3, 3, 0.0, 2, 0.3\n*LOAD_BODY_GRAVITY\n0, 0, &G\n*LOAD_NODE_SINE\n1, 3, 0.5, 80.0\n"
-    "*CONTROL_TERMINATION\n0.02\n*DATABASE_HISTORY_NODE\n1, 2\n*DATABASE_NODOUT\n1.0e-4\n*DATABASE_GLSTAT\n1.0e-4\n"
-    "*DATABASE_RESTART\n5.0e-3\n*END\n";
+// Ten spheres shaken in a box, gravity G, 0.02 s: a few tenths of a second a row (the deck of
+// scripts/soak.sh batch).
+std::string shaken_box() { return read_file(fs::path(PDAMP_SOURCE_DIR) / "input_decks/studies/soak/shaken_box.k"); }
 
 constexpr int kRows = 10;
 
@@ -58,7 +52,7 @@ std::set<int> ended_rows(const fs::path& out) {
 TEST_CASE("batch resume: killed twice with kill -9 and run again, no row is lost or run twice",
           "[app][batch][signal]") {
   TempDir dir;
-  const std::string deck = dir.write("shaken.k", kDeck), params = dir.write("params.csv", table());
+  const std::string deck = dir.write("shaken.k", shaken_box()), params = dir.write("params.csv", table());
   const fs::path calm = dir / "calm", killed = dir / "killed";
   REQUIRE(run_pdamp("batch " + deck + " --table " + params + " -j 2 -o " + calm.string(), dir.path()).status == 0);
 
@@ -97,7 +91,7 @@ TEST_CASE("batch resume: killed twice with kill -9 and run again, no row is lost
 
 TEST_CASE("batch resume: a row whose deck or values changed runs again", "[app][batch]") {
   TempDir dir;
-  const std::string deck = dir.write("shaken.k", kDeck);
+  const std::string deck = dir.write("shaken.k", shaken_box());
   const std::string params = dir.write("params.csv", "G\n-500\n-1000\n");
   const std::string batch = "batch " + deck + " --table " + params + " -o " + (dir / "out").string();
   REQUIRE(run_pdamp(batch, dir.path()).status == 0);
@@ -107,7 +101,7 @@ TEST_CASE("batch resume: a row whose deck or values changed runs again", "[app][
   r = run_pdamp(batch, dir.path());
   CHECK_THAT(r.out, Catch::Contains("row 1 (row_001): ok, kept"));
   CHECK_THAT(r.out, !Catch::Contains("row 2 (row_002): ok, kept"));
-  std::string other = kDeck;
+  std::string other = shaken_box();
   other.replace(other.find("0.3, 0.3, 3"), 11, "0.2, 0.3, 3");  // the friction of every row
   dir.write("shaken.k", other);
   r = run_pdamp(batch, dir.path());
