@@ -10,14 +10,14 @@ void OutputSchedule::add(std::unique_ptr<OutputWriter> writer, std::string name)
 }
 
 template <class Wanted>
-void OutputSchedule::write_each(const RunView& run, Wanted wanted) {
+void OutputSchedule::write_each(const RunView& run, Wanted wanted, bool kept_by_restarts) {
   // Writers that record the schedule go last; an entry's counts and time are updated before its
   // writer runs, so that what the restart writer records is the state after this step's outputs.
   for (int pass = 0; pass < 2; ++pass)
     for (Entry& e : entries_) {
       if (e.writer->records_schedule() != (pass == 1) || !wanted(e)) continue;
       e.last_time = run.time();
-      ++e.written;
+      if (kept_by_restarts) ++e.written;
       // What the restart file records as written must be on disk: a run killed later continues
       // from the files as they are.
       if (pass == 1) flush();
@@ -26,22 +26,29 @@ void OutputSchedule::write_each(const RunView& run, Wanted wanted) {
 }
 
 void OutputSchedule::write_due(const RunView& run) {
-  write_each(run, [&](Entry& e) {
-    // Output k is due at k * interval; computing it from k avoids drift from repeated addition.
-    const double due = static_cast<double>(e.count) * e.writer->interval();
-    const bool is_due = run.time() >= due - 0.5 * run.dt();
-    if (is_due) ++e.count;
-    return is_due;
-  });
+  write_each(
+      run,
+      [&](Entry& e) {
+        // Output k is due at k * interval; computing it from k avoids drift from repeated addition.
+        const double due = static_cast<double>(e.count) * e.writer->interval();
+        const bool is_due = run.time() >= due - 0.5 * run.dt();
+        if (is_due) ++e.count;
+        return is_due;
+      },
+      true);
 }
 
 void OutputSchedule::finish(const RunView& run) {
-  write_each(run, [&](const Entry& e) { return e.last_time < run.time(); });
+  // The final state, off the schedule's times: a restart from a file written now drops it again, so
+  // that the continued run's files are those of a run that never stopped.
+  write_each(
+      run, [&](const Entry& e) { return e.last_time < run.time(); }, false);
   flush();
 }
 
 void OutputSchedule::start_new_folder(const RunView& run) {
-  write_each(run, [](const Entry&) { return true; });
+  write_each(
+      run, [](const Entry&) { return true; }, true);
 }
 
 void OutputSchedule::flush() {

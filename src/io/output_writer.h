@@ -66,9 +66,10 @@ class OutputSchedule {
     long long written = 0;  // outputs in this folder's files
     double last_time = -1.0;
   };
-  /// Calls every writer for which `wanted(entry)` holds, those recording the schedule last.
+  /// Calls every writer for which `wanted(entry)` holds, those recording the schedule last;
+  /// `kept_by_restarts`: the output counts among those a restart keeps (`written`).
   template <class Wanted>
-  void write_each(const RunView& run, Wanted wanted);
+  void write_each(const RunView& run, Wanted wanted, bool kept_by_restarts);
   std::vector<Entry> entries_;
 };
 

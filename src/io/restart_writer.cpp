@@ -363,7 +363,7 @@ RestartData read_restart(const std::string& path) {
     throw InputError("--restart " + path + ": restart format version " + std::to_string(in.integer("version")) +
                      ", this pdamp reads " + std::to_string(kVersion));
   data.fingerprint.hash = in.text("fingerprint");
-  if (in.has_text("model_facts")) data.fingerprint.facts = in.text("model_facts");  // not in files before 0.1.0's
+  if (in.has_text("model_facts")) data.fingerprint.facts = in.text("model_facts");  // absent in files of earlier builds
   SolverState& s = data.solver;
   in.state("solver", s);
   in.state("solver", s.cavities);

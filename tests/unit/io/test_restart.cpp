@@ -373,3 +373,22 @@ TEST_CASE("restart: -o NEWDIR starts a new output set at the restart time; the f
     CHECK(read_file(again / file) == read_file(fresh / file));
   }
 }
+
+TEST_CASE("restart: from the file a run wrote at its end, off the output times, the longer run's files are the same",
+          "[restart][io]") {
+  TempDir dir;
+  const std::string deck = dir.write("shaken.k", shaken_deck());
+  const fs::path full = dir.path() / "full", short_run = dir.path() / "short";
+  REQUIRE(run_pdamp("run " + deck + " -o " + full.string(), dir.path()).status == 0);
+  // Ends at 0.02135: its last history row and restart file fall between the schedule's times.
+  REQUIRE(run_pdamp("run " + deck + " -o " + short_run.string() + " -D T_END=0.02135", dir.path()).status == 0);
+  const fs::path last = short_run / "restart_000006.h5";
+  REQUIRE(pdamp::read_restart(last.string()).solver.time == Approx(0.02135).margin(1e-6));
+  const auto r = run_pdamp("run " + deck + " --restart " + last.string(), dir.path());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  for (const char* file : {"history.csv", "energy.csv"}) {
+    INFO(file);
+    CHECK(read_file(short_run / file) == read_file(full / file));
+  }
+}
