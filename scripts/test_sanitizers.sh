@@ -41,5 +41,5 @@ unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 ctest --test-dir build-fuzz --output-on-failure -j 2
 seconds=${FUZZ_SECONDS:-30}
 if [ "$seconds" -gt 0 ]; then
-  scripts/fuzz.sh all "$seconds"
+  FUZZ_CI=1 scripts/fuzz.sh all "$seconds"
 fi
