@@ -267,14 +267,19 @@ class Hdf5Writer : public OutputWriter {
   void update(Edit&& edit) {
     const auto start = std::chrono::steady_clock::now();
     std::error_code ec;
-    std::filesystem::copy_file(path_, temporary_, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) throw RunError("cannot copy " + path_ + " to " + temporary_ + ": " + ec.message() + " (disk full?)");
-    h5::Handle fapl = access_properties();
-    const hid_t id = H5Fopen(temporary_.c_str(), H5F_ACC_RDWR, fapl.get());
-    if (id < 0) throw RunError("cannot open " + temporary_ + " to append to it");
-    h5::Handle file = h5::file(id);
-    edit(file.get());
-    commit(file);
+    try {
+      std::filesystem::copy_file(path_, temporary_, std::filesystem::copy_options::overwrite_existing, ec);
+      if (ec) throw RunError("cannot copy " + path_ + " to " + temporary_ + ": " + ec.message() + " (disk full?)");
+      h5::Handle fapl = access_properties();
+      const hid_t id = H5Fopen(temporary_.c_str(), H5F_ACC_RDWR, fapl.get());
+      if (id < 0) throw RunError("cannot open " + temporary_ + " to append to it");
+      h5::Handle file = h5::file(id);
+      edit(file.get());
+      commit(file);
+    } catch (const RunError&) {  // a full disk: the copy cut short goes, results.h5 stays as it was
+      std::filesystem::remove(temporary_, ec);
+      throw;
+    }
     last_update_ = std::chrono::steady_clock::now();
     next_gap_ = std::max<std::chrono::steady_clock::duration>(kFlushEvery, 20 * (last_update_ - start));
   }

@@ -16,7 +16,12 @@ void write_whole_file(const std::string& path, const std::string& text) {
     if (!out) throw RunError("cannot write " + temporary + ": " + std::strerror(errno));
     out << text;
     out.flush();
-    if (!out) throw RunError("cannot write " + temporary + " (disk full?)");
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(temporary, ec);  // cut short: only the earlier whole file stays
+      throw RunError("cannot write " + temporary + " (disk full?)");
+    }
   }
   rename_into_place(temporary, path);
 }
