@@ -75,7 +75,9 @@ ModelFingerprint model_fingerprint(const Model& model, double dt) {
 std::string fingerprint_differences(const std::string& file_facts, const std::string& deck_facts) {
   const auto file = parse_facts(file_facts), deck = parse_facts(deck_facts);
   std::string text;
-  for (const auto& [name, value] : deck) {
+  for (const auto& fact : deck) {
+    const std::string& name = fact.first;  // named, not bound: clang 14 cannot capture a structured binding
+    const std::string& value = fact.second;
     const auto there = std::find_if(file.begin(), file.end(), [&](const auto& f) { return f.first == name; });
     const std::string theirs = there == file.end() ? "not recorded" : there->second;
     if (theirs == value) continue;
