@@ -161,11 +161,25 @@ bool NeighbourLists::needs_rebuild(const std::vector<Vec3>& cavity_offset, doubl
 }
 
 std::vector<size_t> spatial_order(const ParticleState& p, double cell) {
-  std::vector<size_t> order(p.size());
-  if (p.size() == 0) return order;
-  CellGrid grid;
-  grid.build(p.x, cell);
-  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<size_t>(grid.index[k]);
+  // Cavity by cavity, each on a grid of its own: a cavity's particles then come in the same
+  // relative order whichever other cavities are present (solver/rank_link.h).
+  std::vector<std::vector<size_t>> by_cavity;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const size_t c = static_cast<size_t>(p.cavity[k]);
+    if (c >= by_cavity.size()) by_cavity.resize(c + 1);
+    by_cavity[c].push_back(k);
+  }
+  std::vector<size_t> order;
+  order.reserve(p.size());
+  std::vector<Vec3> x;
+  for (const std::vector<size_t>& members : by_cavity) {
+    if (members.empty()) continue;
+    x.clear();
+    for (size_t k : members) x.push_back(p.x[k]);
+    CellGrid grid;
+    grid.build(x, cell);
+    for (int local : grid.index) order.push_back(members[static_cast<size_t>(local)]);
+  }
   return order;
 }
 

@@ -75,8 +75,8 @@ class NeighbourLists {
   long long builds_ = 0;
 };
 
-/// A spatial order of the particles (by grid cell, cell size `cell`): sorting the particle arrays
-/// this way keeps neighbours close in memory.
+/// A spatial order of the particles, cavity after cavity (by index), each cavity's by grid cell
+/// (cell size `cell`): sorting the particle arrays this way keeps neighbours close in memory.
 std::vector<size_t> spatial_order(const ParticleState& p, double cell);
 
 }  // namespace pdamp

@@ -30,8 +30,10 @@ void on_particle_runs(int threads, const PassBuffers& runs, size_t n, Body&& bod
 
 }  // namespace
 
-ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads)
+ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads,
+                               RankShare share)
     : model_(&model),
+      share_(std::move(share)),
       dt_(step.dt),
       body_(model.gravity, model.centrifugal),
       laws_(select_contact_laws(model)),
@@ -44,11 +46,22 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
       ladder_(model.controls.adaptive_step ? step_ladder(model, step) : StepLadder{}),
       rung_(kLadderStart),
       pass_buffers_(threads_) {
-  const size_t n = model.particles.size();
-  particles_.resize(n);
+  // The whole model's particles decide the skin and the initial positions; this rank holds those
+  // of its cavities (all of them in a serial run).
+  std::unordered_map<int, int> cavity_index;
+  for (size_t c = 0; c < model.cavities.size(); ++c) cavity_index[model.cavities[c].id] = static_cast<int>(c);
+  std::vector<int> model_cavity(model.particles.size());
   double d_sum = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const ParticleSphere& s = model.particles[k];
+  size_t n = 0;
+  for (size_t m = 0; m < model.particles.size(); ++m) {
+    model_cavity[m] = cavity_index.at(model.particles[m].cavity);
+    d_sum += 2.0 * model.particles[m].radius;
+    n += share_.holds(model_cavity[m]) ? 1 : 0;
+  }
+  particles_.resize(n);
+  for (size_t m = 0, k = 0; m < model.particles.size(); ++m) {
+    if (!share_.holds(model_cavity[m])) continue;
+    const ParticleSphere& s = model.particles[m];
     const Material& mat = model.part_material(s.part);
     particles_.node_id[k] = s.node;
     particles_.x[k] = s.position;
@@ -57,11 +70,9 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
     particles_.inv_mass[k] = 1.0 / particles_.mass[k];
     particles_.inv_inertia[k] = 1.0 / sphere_inertia(particles_.mass[k], s.radius);
     particles_.material[k] = materials_.index_of(mat.id);
-    particles_.cavity[k] = static_cast<int>(
-        std::find_if(model.cavities.begin(), model.cavities.end(), [&](const Cavity& c) { return c.id == s.cavity; }) -
-        model.cavities.begin());
+    particles_.cavity[k] = model_cavity[m];
     index_of_node_[s.node] = static_cast<int>(k);
-    d_sum += 2.0 * s.radius;
+    ++k;
   }
   for (const InitialVelocity& v : model.initial_velocities) {
     const int k = particle_index(v.node);
@@ -70,7 +81,8 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
     particles_.omega[static_cast<size_t>(k)] = v.angular_velocity;
   }
   // The default skin: 0.3 mean diameters (the peers' benchmarks use 0.31 d).
-  skin_ = model.controls.skin > 0.0 ? model.controls.skin : (n > 0 ? 0.3 * d_sum / static_cast<double>(n) : 0.0);
+  const size_t all = model.particles.size();
+  skin_ = model.controls.skin > 0.0 ? model.controls.skin : (all > 0 ? 0.3 * d_sum / static_cast<double>(all) : 0.0);
 
   walls_ = build_walls(model, materials_.ids);
   for (const WallPrimitive& w : walls_) has_facets_ = has_facets_ || w.kind == WallKind::Triangle;
@@ -91,10 +103,9 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
   update_cavities();
   // A structure that starts displaced (*INITIAL_DISPLACEMENT_NODE) carries its cavities, and the
   // particles in them, along: the deck places particles in the cavities as defined.
-  for (size_t k = 0; k < n; ++k) {
-    particles_.x[k] += cavity_offset_[static_cast<size_t>(particles_.cavity[k])];
-    x0_[particles_.node_id[k]] = particles_.x[k];
-  }
+  for (size_t k = 0; k < n; ++k) particles_.x[k] += cavity_offset_[static_cast<size_t>(particles_.cavity[k])];
+  for (size_t m = 0; m < model.particles.size(); ++m)
+    x0_[model.particles[m].node] = model.particles[m].position + cavity_offset_[static_cast<size_t>(model_cavity[m])];
 
   for (size_t k = 0; k < n; ++k) particles_.body_potential0[k] = particles_.mass[k] * body_.potential(particles_.x[k]);
   particle_loads_ = body_.has_coriolis();
@@ -169,6 +180,7 @@ void ExplicitSolver::adapt_step() {
     const size_t cavity = static_cast<size_t>(walls_[static_cast<size_t>(e.wall)].cavity);
     fastest2 = std::max(fastest2, (p.v[static_cast<size_t>(e.i)] - cavity_velocity_[cavity]).squaredNorm());
   }
+  fastest2 = max_or_fail(fastest2, nullptr);
   StepChange change;
   change.measured_speed = std::sqrt(fastest2);
   const int rung = ladder_.rung_for(model_->controls.speed_margin * change.measured_speed);
@@ -239,6 +251,8 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
     laws_.pairs(p, lists_.pairs, store_, context_, work_, watch_);
     laws_.walls(p, lists_.walls, store_, context_, work_, watch_);
   }
+  // A run over ranks: every rank steps the structure, from every cavity's force.
+  if (share_.link) share_.link->share_cavity_forces(cavity_force_, share_.cavity_owner);
   timer_.mark(Phase::Contacts);
 
   for (Vec3& r : reaction_) r.setZero();
@@ -301,10 +315,11 @@ double ExplicitSolver::kick_and_drift(double dt) {
   structure_.begin_step(time_, dt);
   time_ += dt;
   ++steps_;
+  std::string failure;
   if (!finite)
-    for (size_t k = 0; k < p.size(); ++k)
-      if (!p.x[k].allFinite()) throw RunError(at_step(time_, steps_, not_finite_message(p.node_id[k])));
-  return std::sqrt(max_move2);
+    for (size_t k = 0; k < p.size() && failure.empty(); ++k)
+      if (!p.x[k].allFinite()) failure = at_step(time_, steps_, not_finite_message(p.node_id[k]));
+  return std::sqrt(max_or_fail(max_move2, failure.empty() ? nullptr : &failure));
 }
 
 void ExplicitSolver::kick(double half) {
@@ -317,7 +332,14 @@ void ExplicitSolver::kick(double half) {
   });
 }
 
-void ExplicitSolver::check_failures() const {
+double ExplicitSolver::max_or_fail(double value, const std::string* failure) {
+  if (share_.link) return share_.link->max_or_fail(value, failure);
+  if (failure) throw RunError(*failure);
+  return value;
+}
+
+void ExplicitSolver::check_failures() {
+  std::string failure;
   const ParticleState& p = particles_;
   auto node = [&](int k) { return p.node_id[static_cast<size_t>(k)]; };
   auto cavity_id = [&](int cavity) { return model_->cavities[static_cast<size_t>(cavity)].id; };
@@ -325,14 +347,14 @@ void ExplicitSolver::check_failures() const {
   if (watch_.escaped >= 0) {
     // A negative wall names a faceted cavity, -1 - its index (found at the rebuild).
     const int cavity = watch_.escaped_wall >= 0 ? wall_cavity(watch_.escaped_wall) : -1 - watch_.escaped_wall;
-    throw RunError(at_step(time_, steps_, escape_message(node(watch_.escaped), cavity_id(cavity))));
-  }
-  if (watch_.worst_overlap > kOverlapLimit) {
+    failure = at_step(time_, steps_, escape_message(node(watch_.escaped), cavity_id(cavity)));
+  } else if (watch_.worst_overlap > kOverlapLimit) {
     const int partner = watch_.worst_j >= 0 ? node(watch_.worst_j) : -1;
     const int cavity = watch_.worst_j >= 0 ? -1 : cavity_id(wall_cavity(watch_.worst_wall));
-    throw RunError(at_step(
-        time_, steps_, overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit)));
+    failure = at_step(time_, steps_,
+                      overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit));
   }
+  max_or_fail(0.0, failure.empty() ? nullptr : &failure);
 }
 
 void ExplicitSolver::check_energy_growth() {
@@ -348,35 +370,65 @@ void ExplicitSolver::check_energy_growth() {
     throw RunError(at_step(time_, steps_, energy_growth_message(created, energy_scale_, kEnergyGrowthLimit)));
 }
 
+namespace {
+
+/// The ledger's sums over this rank's particles and contacts, in the order sum_in_rank_order adds them.
+enum ParticleSum {
+  kKinetic,
+  kBody,
+  kHeldPpNormal,
+  kHeldPpTangential,
+  kHeldPwNormal,
+  kHeldPwTangential,
+  kWorkPpNormal,
+  kWorkPpTangential,
+  kWorkPwNormal,
+  kWorkPwTangential,
+  kParticleExternal,
+  kParticleSums
+};
+
+}  // namespace
+
 EnergyLedger ExplicitSolver::energy() const {
-  EnergyLedger e;
+  std::vector<double> sums(kParticleSums, 0.0);
   const ParticleState& p = particles_;
   for (size_t k = 0; k < p.size(); ++k) {
-    e.ke_particles += 0.5 * p.mass[k] * p.v[k].squaredNorm() + 0.5 / p.inv_inertia[k] * p.omega[k].squaredNorm();
-    e.pe_body += p.mass[k] * body_.potential(p.x[k]) - p.body_potential0[k];
+    sums[kKinetic] += 0.5 * p.mass[k] * p.v[k].squaredNorm() + 0.5 / p.inv_inertia[k] * p.omega[k].squaredNorm();
+    sums[kBody] += p.mass[k] * body_.potential(p.x[k]) - p.body_potential0[k];
   }
-  e.ke_structure = structure_.kinetic_energy();
-  e.pe_springs = structure_.spring_energy();
-  e.pe_body += structure_.body_potential();
   // Elastic energy now held in the contacts, split like the dissipation.
-  double pp_n = 0.0, pp_t = 0.0, pw_n = 0.0, pw_t = 0.0;
   for (const PairEntry& c : lists_.pairs)
     if (c.slot >= 0) {
-      pp_n += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
-      pp_t += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
+      sums[kHeldPpNormal] += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
+      sums[kHeldPpTangential] += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
     }
   for (const WallEntry& c : lists_.walls)
     if (c.slot >= 0) {
-      pw_n += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
-      pw_t += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
+      sums[kHeldPwNormal] += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
+      sums[kHeldPwTangential] += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
     }
+  sums[kWorkPpNormal] = work_.pp_normal;
+  sums[kWorkPpTangential] = work_.pp_tangential;
+  sums[kWorkPwNormal] = work_.pw_normal;
+  sums[kWorkPwTangential] = work_.pw_tangential;
+  sums[kParticleExternal] = particle_external_;
+  if (share_.link) sums = share_.link->sum_in_rank_order(sums);
+
+  EnergyLedger e;
+  e.ke_particles = sums[kKinetic];
+  e.ke_structure = structure_.kinetic_energy();
+  e.pe_springs = structure_.spring_energy();
+  e.pe_body = sums[kBody] + structure_.body_potential();
+  const double pp_n = sums[kHeldPpNormal], pp_t = sums[kHeldPpTangential];
+  const double pw_n = sums[kHeldPwNormal], pw_t = sums[kHeldPwTangential];
   e.pe_contact = pp_n + pp_t + pw_n + pw_t;
-  e.w_external = structure_.energy().external + particle_external_;
+  e.w_external = structure_.energy().external + sums[kParticleExternal];
   e.e_dashpot = structure_.energy().dashpot;
-  e.e_pp_normal = work_.pp_normal - pp_n;
-  e.e_pp_friction = work_.pp_tangential - pp_t;
-  e.e_pw_normal = work_.pw_normal - pw_n;
-  e.e_pw_friction = work_.pw_tangential - pw_t;
+  e.e_pp_normal = sums[kWorkPpNormal] - pp_n;
+  e.e_pp_friction = sums[kWorkPpTangential] - pp_t;
+  e.e_pw_normal = sums[kWorkPwNormal] - pw_n;
+  e.e_pw_friction = sums[kWorkPwTangential] - pw_t;
   e.initial_stored = initial_stored_;
   return e;
 }

@@ -14,6 +14,7 @@
 #include "model/model.h"
 #include "solver/body_loads.h"
 #include "solver/energy_ledger.h"
+#include "solver/rank_link.h"
 #include "solver/run_view.h"
 #include "solver/solver_state.h"
 #include "solver/structure.h"
@@ -57,8 +58,10 @@ struct StepChange {
 class ExplicitSolver final : public RunView {
  public:
   /// `threads`: the threads asked for; each phase uses them when it has enough work (see
-  /// kThreadedLoopsFromParticles), and the results are the same bits for any count.
-  ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads = {});
+  /// kThreadedLoopsFromParticles), and the results are the same bits for any count. `share`: the
+  /// cavities this rank holds of a run over several ranks (solver/rank_link.h); the constructor,
+  /// step() and energy() are then collective.
+  ExplicitSolver(const Model& model, const TimeStepChoice& step, const ThreadPlan& threads = {}, RankShare share = {});
   ExplicitSolver(const ExplicitSolver&) = delete;  // context_ points into this object
   ExplicitSolver& operator=(const ExplicitSolver&) = delete;
 
@@ -97,6 +100,7 @@ class ExplicitSolver final : public RunView {
   SolverState save_state() const override;
   void restore_state(const SolverState& s);
   int particle_index(int node_id) const override;
+  const RankShare& share() const { return share_; }
   const Vec3& initial_position(int node_id) const override { return x0_.at(node_id); }
 
  private:
@@ -113,10 +117,13 @@ class ExplicitSolver final : public RunView {
   /// The contact pass's threads for the lists just built (or restored), its buffers indexed.
   void choose_contact_threads();
   void update_cavities();
-  void check_failures() const;
+  void check_failures();
+  /// Throws RunError with `failure` (null: none), on every rank of a run over several when any has one.
+  double max_or_fail(double value, const std::string* failure);
   void check_energy_growth();
 
   const Model* model_;
+  RankShare share_;
   double dt_;
   double time_ = 0.0;
   long long steps_ = 0;

@@ -1,0 +1,45 @@
+#pragma once
+// One run over several ranks (processes): each rank holds whole cavities, their particles and
+// their contacts; every rank holds the whole structure and steps it from the same forces. The
+// solver meets the other ranks at fixed points of its step through a RankLink, and nowhere else;
+// the link's implementation (MPI) lives above the solver. A serial run has no link.
+//
+// The particles of one cavity keep the same relative order on any rank layout (each cavity is
+// sorted on its own, contact lists follow the particle order), so every particle sums its contact
+// forces in the serial run's order and each cavity's reaction is the serial sum: the trajectories
+// are the serial run's bits for any rank count. Only the ledger's sums over particles and contacts
+// are added rank by rank, in rank order.
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace pdamp {
+
+class RankLink {
+ public:
+  virtual ~RankLink() = default;
+  virtual int rank() const = 0;
+  virtual int ranks() const = 0;
+  /// Collective: the largest `value` of any rank. When any rank passes a failure, every rank throws
+  /// RunError with the message of the lowest rank that failed, so that all stop together.
+  virtual double max_or_fail(double value, const std::string* failure) = 0;
+  /// Collective: each cavity's force, from the rank that holds it (`owner`), on every rank.
+  virtual void share_cavity_forces(std::vector<Vec3>& force, const std::vector<int>& owner) = 0;
+  /// Collective: the element-wise sum of every rank's `values`, added in rank order (the same bits
+  /// on every rank).
+  virtual std::vector<double> sum_in_rank_order(const std::vector<double>& values) = 0;
+};
+
+/// Which cavities a rank's solver holds, and its link to the others.
+struct RankShare {
+  RankLink* link = nullptr;       ///< null: a serial run, which holds everything
+  std::vector<int> cavity_owner;  ///< the rank holding each cavity (model order); empty: all here
+  int rank = 0;
+
+  bool holds(int cavity) const {
+    return cavity_owner.empty() || cavity_owner[static_cast<size_t>(cavity)] == rank;
+  }
+};
+
+}  // namespace pdamp
