@@ -33,6 +33,13 @@ pdamp_folder_library(pdamp_solver solver LINK pdamp_contact)
 # The writers see the run through a read-only view (solver/run_view.h); VTK and HDF5 stay private to them.
 pdamp_folder_library(pdamp_io io LINK pdamp_solver
                      PRIVATE_LINK VTK::CommonCore VTK::CommonDataModel VTK::IOXML HDF5::HDF5)
+# One run over several MPI ranks: the cavities' partition (METIS), the link between the ranks'
+# solvers, the whole state gathered for the writers. MPI stays private to it.
+pdamp_folder_library(pdamp_parallel parallel LINK pdamp_solver PRIVATE_LINK METIS::METIS)
+if(PDAMP_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(pdamp_parallel PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(pdamp_parallel PRIVATE PDAMP_HAVE_MPI=1)
+endif()
 # Post-processing of a run's outputs (FRF, ring-down): signals in, damping numbers out.
 pdamp_folder_library(pdamp_post post LINK pdamp_core)
 
@@ -44,7 +51,8 @@ file(MAKE_DIRECTORY ${app_root})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/app ${app_root}/app SYMBOLIC)
 target_include_directories(pdamp PRIVATE ${app_root})
 target_compile_definitions(pdamp PRIVATE PDAMP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(pdamp PRIVATE pdamp_deck pdamp_io pdamp_post pdamp_viz pdamp_warnings Threads::Threads)
+target_link_libraries(pdamp PRIVATE pdamp_deck pdamp_io pdamp_parallel pdamp_post pdamp_viz pdamp_warnings
+                      Threads::Threads)
 # `pdamp batch` shares its rows among MPI ranks when built with MPI.
 if(PDAMP_MPI AND MPI_CXX_FOUND)
   target_link_libraries(pdamp PRIVATE MPI::MPI_CXX)

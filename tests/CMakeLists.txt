@@ -8,7 +8,7 @@ list(FILTER test_sources EXCLUDE REGEX "/unit/viz/")
 add_executable(unit_tests ${test_sources})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # VTK's XML reader reads the frames back, the HDF5 C API results.h5 (tests/unit/io).
-target_link_libraries(unit_tests PRIVATE pdamp_deck pdamp_io pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
+target_link_libraries(unit_tests PRIVATE pdamp_deck pdamp_io pdamp_parallel pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(unit_tests PRIVATE
   PDAMP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -35,3 +35,14 @@ endif()
 # The code stays in the repository's one format (.clang-format; scripts/format.sh rewrites it).
 add_test(NAME "format: every C++ source is formatted by .clang-format"
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+
+# One run over MPI ranks against the serial run (tests/mpi/test_ranks.sh), when built with MPI.
+if(PDAMP_MPI AND MPI_CXX_FOUND)
+  foreach(mpi_case cavities restart single_cavity failure)
+    add_test(NAME "mpi: ${mpi_case} (tests/mpi/test_ranks.sh, 2 and 3 ranks against serial)"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_ranks.sh $<TARGET_FILE:pdamp> ${mpi_case})
+    # Each case starts up to 3 ranks on this machine's cores.
+    set_tests_properties("mpi: ${mpi_case} (tests/mpi/test_ranks.sh, 2 and 3 ranks against serial)"
+                         PROPERTIES RESOURCE_LOCK mpi TIMEOUT 900)
+  endforeach()
+endif()

@@ -6,25 +6,21 @@
 #include <string>
 #include <vector>
 
+#include "parallel/mpi_session.h"
+
 namespace pdamp {
 
-/// True when the environment says this process was started by mpirun/mpiexec (OMPI_COMM_WORLD_SIZE
-/// of Open MPI, or PMI_SIZE of MPICH's Hydra).
-bool started_by_mpirun();
-
-/// The ranks of a batch, for its lifetime: initialises MPI (threads funneled: only the thread that
-/// made it calls MPI) when started by mpirun, and finalises it at the end. Only one may exist.
+/// The ranks of a batch, for its lifetime (MPI initialised and finalised by its session).
 class BatchRanks {
  public:
   /// Throws InputError when started by mpirun with several processes in a build without MPI.
   BatchRanks();
-  ~BatchRanks();
   BatchRanks(const BatchRanks&) = delete;
   BatchRanks& operator=(const BatchRanks&) = delete;
 
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-  bool mpi() const { return initialised_; }
+  int rank() const { return session_.rank(); }
+  int size() const { return session_.size(); }
+  bool mpi() const { return session_.mpi(); }
 
   /// Collective: every rank's `mine`, in rank order, on rank 0; an empty list on the others.
   std::vector<std::string> gather(const std::string& mine) const;
@@ -34,8 +30,7 @@ class BatchRanks {
   bool all(bool ok) const;
 
  private:
-  int rank_ = 0, size_ = 1;
-  bool initialised_ = false;
+  MpiSession session_;
 };
 
 }  // namespace pdamp

@@ -14,6 +14,7 @@
 #include "deck/deck_reader.h"
 #include "io/output_folder.h"
 #include "model/model_summary.h"
+#include "parallel/mpi_session.h"
 #include "solver/time_step.h"
 #include "viz/render.h"
 
@@ -144,16 +145,20 @@ int dispatch(const CommandLine& cl) {
 }  // namespace pdamp
 
 int main(int argc, char** argv) {
+  // Under mpirun, every rank meets the same bad input or failure (the ranks agree on it): rank 0
+  // alone says so. An internal error may be one rank's own, so every rank reports its own.
+  const bool prints = pdamp::announced_rank() == 0;
+  const pdamp::MpiSession session;
   try {
     return pdamp::dispatch(pdamp::CommandLine::parse(argc, argv));
   } catch (const pdamp::RunInterrupted& e) {
-    std::cerr << "pdamp: " << e.what() << "\n";
+    if (prints) std::cerr << "pdamp: " << e.what() << "\n";
     return e.status;
   } catch (const pdamp::InputError& e) {
-    std::cerr << "pdamp: error: " << e.what() << "\n";
+    if (prints) std::cerr << "pdamp: error: " << e.what() << "\n";
     return 2;
   } catch (const pdamp::RunError& e) {
-    std::cerr << "pdamp: run failed: " << e.what() << "\n";
+    if (prints) std::cerr << "pdamp: run failed: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "pdamp: internal error: " << e.what() << "\n";

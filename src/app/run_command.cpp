@@ -6,6 +6,7 @@
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "parallel/mpi_session.h"
 
 namespace pdamp {
 namespace {
@@ -36,8 +37,16 @@ int run_command(const CommandLine& cl) {
   request.force = cl.has_option("--force");
   request.overrides = cl.overrides;
   request.restart = cl.option("--restart");
+  if (!built_with_mpi() && announced_ranks() > 1)
+    throw InputError(
+        "run: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun every process "
+        "would run the whole model into the same folder; run it without mpirun (and --threads N)");
+  // Under mpirun with several ranks, one run over all of them (app/run_ranks.h).
+  const MpiSession session;
+  if (session.size() > 1) request.ranks = &session;
   const StopSignals stop_signals;
   const RunOutcome r = run_job(request);
+  if (session.rank() != 0) return 0;
   std::cout << "pdamp: done, " << r.steps << " steps to t = " << format_real(r.end_time) << " in "
             << format_significant(r.wall_seconds, 4) << " s; outputs in " << r.out_dir << "\n";
   return 0;

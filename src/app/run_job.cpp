@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/progress.h"
+#include "app/run_ranks.h"
 #include "app/stop_signals.h"
 #include "core/error.h"
 #include "core/text.h"
@@ -23,6 +24,7 @@
 #include "io/sweep_table.h"
 #include "io/vtk_writer.h"
 #include "model/model_summary.h"
+#include "parallel/state_partition.h"
 #include "solver/explicit_solver.h"
 
 #ifndef PDAMP_VERSION
@@ -62,7 +64,7 @@ namespace {
 /// The restart file of --restart, checked against this model and restored into the solver; null
 /// for a fresh run.
 std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const ModelFingerprint& fingerprint,
-                                             ExplicitSolver& solver) {
+                                             ExplicitSolver& solver, RunRanks* ranks) {
   if (request.restart.empty()) return nullptr;
   auto restart = std::make_unique<RestartData>(read_restart(request.restart));
   if (restart->fingerprint.hash != fingerprint.hash) {
@@ -74,7 +76,9 @@ std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const Mo
                      ")");
   }
   try {
-    solver.restore_state(restart->solver);
+    // The file holds the whole run (any rank count wrote it): each rank takes its cavities' part.
+    solver.restore_state(ranks ? part_of_state(restart->solver, ranks->partition().owner, ranks->rank())
+                               : restart->solver);
   } catch (const RunError& e) {  // a file that does not fit this model is bad input: nothing is written
     throw InputError("--restart " + request.restart + ": " + e.what());
   }
@@ -150,6 +154,27 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
   log.line("Neighbour skin: " + format_real(solver.skin()));
 }
 
+/// The ranks of a run under mpirun: how its cavities were split.
+void log_ranks(RunLog& log, const RunRanks& ranks) {
+  const CavityPartition& p = ranks.partition();
+  std::string weights;
+  for (double w : p.rank_weight) weights += (weights.empty() ? "" : ", ") + format_significant(w);
+  log.line("Ranks: " + std::to_string(ranks.size()) + " (MPI), whole cavities per rank by " + p.method +
+           "; work per rank (particles + list entries) " + weights + ", imbalance " +
+           format_significant(p.imbalance()) + ", structural links cut " + std::to_string(p.cut_links) +
+           "; the structure is stepped on every rank; the trajectories are the serial run's bits");
+}
+
+/// What rank 0 sent to the others through the solvers' link, per step.
+void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
+  const LinkTraffic& t = ranks.traffic();
+  const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
+  log.line("Communication (rank 0, the solver's link): " +
+           format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
+           format_significant(static_cast<double>(t.bytes) * per_step) +
+           " bytes sent per step; outputs gathered apart");
+}
+
 /// One writer per output the deck requests, continuing a restarted run's counts.
 /// `restart` null: fresh files (a fresh run, or a restart into a new folder).
 void add_writers(OutputSchedule& schedule, const Model& model, const std::string& out_dir,
@@ -169,19 +194,23 @@ void add_writers(OutputSchedule& schedule, const Model& model, const std::string
 }
 
 /// A stop signal arrived after a complete step: save it, close what was written, and stop.
-[[noreturn]] void stop_on_signal(int signal, ExplicitSolver& solver, OutputSchedule& schedule, RunLog& log,
-                                 Progress& progress, const std::string& out_dir, const ModelFingerprint& fingerprint,
+/// `run`: the whole run (rank 0's gathered view under mpirun), null on the other ranks, which
+/// only stop.
+[[noreturn]] void stop_on_signal(int signal, const RunView* run, OutputSchedule& schedule, RunLog* log,
+                                 Progress* progress, const std::string& out_dir, const ModelFingerprint& fingerprint,
                                  double wall_seconds) {
   const std::string path = restart_path(out_dir, written_of(schedule.state(), "restart", 0));
-  write_restart(path, {fingerprint, solver.save_state(), schedule.state()});
-  progress.finish();
-  schedule.close(RunEnd::Interrupted);
   const std::string name = signal == SIGINT ? "SIGINT" : "SIGTERM";
-  const std::string when = "t = " + format_real(solver.time());
-  log.line("Stopped by " + name + " at " + when + " (step " + std::to_string(solver.steps()) + "); restart file " +
-           path);
-  log.performance(solver, wall_seconds);
-  throw RunInterrupted("stopped by " + name + " at " + when + "; continue with --restart " + path, 128 + signal);
+  const std::string message_end = "; continue with --restart " + path;
+  if (!run) throw RunInterrupted("stopped by " + name + message_end, 128 + signal);
+  write_restart(path, {fingerprint, run->save_state(), schedule.state()});
+  progress->finish();
+  schedule.close(RunEnd::Interrupted);
+  const std::string when = "t = " + format_real(run->time());
+  log->line("Stopped by " + name + " at " + when + " (step " + std::to_string(run->steps()) + "); restart file " +
+            path);
+  log->performance(*run, wall_seconds);
+  throw RunInterrupted("stopped by " + name + " at " + when + message_end, 128 + signal);
 }
 
 /// The folder that holds the --restart file.
@@ -203,9 +232,14 @@ RunOutcome run_job(const RunRequest& request) {
   options.overrides = request.overrides;
   const Model model = read_deck(request.deck, options);
   const TimeStepChoice step = choose_time_step(model);
-  ExplicitSolver solver(model, step, thread_plan(request));
+  // Under mpirun with several ranks every rank runs this function; each holds some cavities, and
+  // rank 0 alone touches the output folder (app/run_ranks.h).
+  std::unique_ptr<RunRanks> ranks;
+  if (request.ranks && request.ranks->size() > 1) ranks = std::make_unique<RunRanks>(*request.ranks, model);
+  const bool root = !ranks || ranks->root();
+  ExplicitSolver solver(model, step, thread_plan(request), ranks ? ranks->share() : RankShare{});
   const ModelFingerprint fingerprint = model_fingerprint(model, step.dt);
-  const std::unique_ptr<RestartData> restart = restore_restart(request, fingerprint, solver);
+  const std::unique_ptr<RestartData> restart = restore_restart(request, fingerprint, solver, ranks.get());
 
   // Only now, with the input sound, does anything reach the disk.
   RunOutcome outcome;
@@ -214,65 +248,97 @@ RunOutcome run_job(const RunRequest& request) {
   // A restart into another folder starts a new output set there, its first outputs at the restart.
   std::error_code ec;
   const bool in_place = restart && fs::equivalent(restart_folder(request), out_dir, ec);
-  claim_output_folder(out_dir, run_folder_layout(), request.force);
-  RunLog log(out_dir + "/pdamp.log", in_place);
-  log_run_setup(log, request, solver, step, restart != nullptr);
-  if (restart && !in_place)
-    log.line("Outputs: a new set in this folder, from t = " + format_real(solver.time()) +
-             " (their first row); the run's earlier outputs stay in " + restart_folder(request));
-  write_sweep_table(model, out_dir + "/sweep.csv");
+  std::unique_ptr<RunLog> log;
   OutputSchedule schedule;
-  add_writers(schedule, model, out_dir, fingerprint, in_place ? restart.get() : nullptr);
-  if (restart) schedule.restore(restart->schedule, in_place);
+  auto open_outputs = [&] {
+    claim_output_folder(out_dir, run_folder_layout(), request.force);
+    log = std::make_unique<RunLog>(out_dir + "/pdamp.log", in_place);
+    log_run_setup(*log, request, solver, step, restart != nullptr);
+    if (ranks) log_ranks(*log, *ranks);
+    if (restart && !in_place)
+      log->line("Outputs: a new set in this folder, from t = " + format_real(solver.time()) +
+                " (their first row); the run's earlier outputs stay in " + restart_folder(request));
+    write_sweep_table(model, out_dir + "/sweep.csv");
+    add_writers(schedule, model, out_dir, fingerprint, in_place ? restart.get() : nullptr);
+    if (restart) schedule.restore(restart->schedule, in_place);
+  };
+  if (ranks)
+    ranks->on_root_as_input(open_outputs);
+  else
+    open_outputs();
 
-  Progress progress(
-      model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log.line(text); },
-      request.terminal);
+  std::unique_ptr<Progress> progress;
+  if (root)
+    progress = std::make_unique<Progress>(
+        model.controls.end_time, model.controls.end_cycle, [&](const std::string& text) { log->line(text); },
+        request.terminal);
   const auto wall_start = std::chrono::steady_clock::now();
+  // What the writers see: the solver itself, or under mpirun the whole run gathered on rank 0 (and
+  // nothing elsewhere); `write` then runs on rank 0 and its failure stops every rank.
+  std::unique_ptr<GatheredRun> gathered;
+  auto with_run = [&](auto&& write) {
+    if (!ranks) return write(static_cast<const RunView&>(solver));
+    gathered = ranks->gather(solver);
+    ranks->on_root_as_run([&] { write(static_cast<const RunView&>(*gathered)); });
+  };
   // The outputs between steps are the step's last phase in the log's performance table.
   size_t logged_changes = 0;
-  auto write_outputs = [&] {
-    log_step_changes(log, solver, logged_changes);
+  auto write_outputs = [&](bool due) {
+    if (root) log_step_changes(*log, solver, logged_changes);
+    if (!due) return;
     solver.timer().start();
-    schedule.write_due(solver);
+    with_run([&](const RunView& run) { schedule.write_due(run); });
     solver.timer().mark(Phase::Outputs);
   };
   try {
-    if (!restart) write_outputs();
+    if (!restart) write_outputs(true);
     if (restart && !in_place) {
       solver.timer().start();
-      schedule.start_new_folder(solver);
+      with_run([&](const RunView& run) { schedule.start_new_folder(run); });
       solver.timer().mark(Phase::Outputs);
     }
     while (!solver.finished()) {
       solver.step();
-      write_outputs();
-      progress.update(solver.time(), solver.steps());
-      if (const int signal = stop_requested())
-        stop_on_signal(signal, solver, schedule, log, progress, out_dir, fingerprint, seconds_since(wall_start));
+      bool due = true;
+      int signal = stop_requested();
+      if (ranks) std::tie(due, signal) = ranks->agree(schedule.any_due(solver.time(), solver.dt()), signal);
+      write_outputs(due);
+      if (root) progress->update(solver.time(), solver.steps());
+      if (signal) {
+        if (ranks) gathered = ranks->gather(solver);
+        const RunView* run = ranks ? static_cast<const RunView*>(gathered.get()) : &solver;
+        stop_on_signal(signal, run, schedule, log.get(), progress.get(), out_dir, fingerprint,
+                       seconds_since(wall_start));
+      }
     }
-    progress.finish();
-    schedule.finish(solver);
-    schedule.close(RunEnd::Finished);
+    if (root) progress->finish();
+    with_run([&](const RunView& run) {
+      schedule.finish(run);
+      schedule.close(RunEnd::Finished);
+    });
   } catch (const RunError& e) {
-    progress.finish();
+    if (!root) throw;
+    progress->finish();
     std::string also;
     try {
       schedule.close(RunEnd::Failed);
     } catch (const RunError& closing) {  // the cause above comes first; a full disk may fail both
       if (std::string(closing.what()) != e.what()) also = std::string("; closing the outputs: ") + closing.what();
     }
-    log.line(std::string("Run failed: ") + e.what() + also);
-    log.performance(solver, seconds_since(wall_start));
+    log->line(std::string("Run failed: ") + e.what() + also);
+    log->performance(ranks && gathered ? static_cast<const RunView&>(*gathered) : solver, seconds_since(wall_start));
     throw;
   }
   outcome.wall_seconds = seconds_since(wall_start);
-  log.energy_balance(solver.energy());
-  log.performance(solver, outcome.wall_seconds);
+  outcome.energy = solver.energy();  // collective under mpirun
   outcome.steps = solver.steps();
   outcome.end_time = solver.time();
-  outcome.particles = static_cast<long long>(solver.particles().size());
-  outcome.energy = solver.energy();
+  outcome.particles = static_cast<long long>(model.particles.size());
+  if (root) {
+    log->energy_balance(outcome.energy);
+    log->performance(ranks ? static_cast<const RunView&>(*gathered) : solver, outcome.wall_seconds);
+    if (ranks) log_traffic(*log, *ranks, solver.steps());
+  }
   return outcome;
 }
 

@@ -11,6 +11,8 @@
 
 namespace pdamp {
 
+class MpiSession;
+
 /// A run stopped by SIGINT or SIGTERM after writing a restart file; main() exits with `status`
 /// (130 for SIGINT, 143 for SIGTERM).
 class RunInterrupted : public std::runtime_error {
@@ -29,6 +31,9 @@ struct RunRequest {
   std::string threads_from = "the default";  ///< where `threads` came from, for the log
   bool thread_every_phase = false;           ///< --thread-every-phase
   bool force = false;  ///< --force: write into a folder holding files pdamp did not write (never over them)
+  /// Under mpirun with several ranks: one run over all of them (each holds some cavities); null or
+  /// a single rank: the whole run here.
+  const MpiSession* ranks = nullptr;
 };
 
 struct RunOutcome {

@@ -25,17 +25,30 @@ void OutputSchedule::write_each(const RunView& run, Wanted wanted, bool kept_by_
     }
 }
 
+namespace {
+
+// Output k is due at k * interval; computing it from k avoids drift from repeated addition.
+bool entry_due(long long count, double interval, double time, double dt) {
+  return time >= static_cast<double>(count) * interval - 0.5 * dt;
+}
+
+}  // namespace
+
 void OutputSchedule::write_due(const RunView& run) {
   write_each(
       run,
       [&](Entry& e) {
-        // Output k is due at k * interval; computing it from k avoids drift from repeated addition.
-        const double due = static_cast<double>(e.count) * e.writer->interval();
-        const bool is_due = run.time() >= due - 0.5 * run.dt();
+        const bool is_due = entry_due(e.count, e.writer->interval(), run.time(), run.dt());
         if (is_due) ++e.count;
         return is_due;
       },
       true);
+}
+
+bool OutputSchedule::any_due(double time, double dt) const {
+  for (const Entry& e : entries_)
+    if (entry_due(e.count, e.writer->interval(), time, dt)) return true;
+  return false;
 }
 
 void OutputSchedule::finish(const RunView& run) {

@@ -37,9 +37,7 @@ struct RankShare {
   std::vector<int> cavity_owner;  ///< the rank holding each cavity (model order); empty: all here
   int rank = 0;
 
-  bool holds(int cavity) const {
-    return cavity_owner.empty() || cavity_owner[static_cast<size_t>(cavity)] == rank;
-  }
+  bool holds(int cavity) const { return cavity_owner.empty() || cavity_owner[static_cast<size_t>(cavity)] == rank; }
 };
 
 }  // namespace pdamp

@@ -1,0 +1,66 @@
+#pragma once
+// The ranks of one `pdamp run` under mpirun: the cavities' partition, the solvers' link, and the
+// agreements the run loop needs (an output due, a stop signal, a failure on any rank) so that every
+// rank takes the same path and none waits forever. Rank 0 alone reads and writes the output folder;
+// it sees the run through a gathered view (parallel/gathered_run.h).
+#include <memory>
+#include <string>
+
+#include "core/error.h"
+#include "model/model.h"
+#include "parallel/cavity_partition.h"
+#include "parallel/gathered_run.h"
+#include "parallel/mpi_link.h"
+#include "parallel/mpi_session.h"
+#include "solver/explicit_solver.h"
+
+namespace pdamp {
+
+class RunRanks {
+ public:
+  /// Splits the model's cavities among the session's ranks (the same partition on every rank).
+  RunRanks(const MpiSession& session, const Model& model);
+
+  bool root() const { return session_->rank() == 0; }
+  int size() const { return session_->size(); }
+  int rank() const { return session_->rank(); }
+  /// What this rank's solver holds.
+  RankShare share() { return {&link_, partition_.owner, session_->rank()}; }
+  const CavityPartition& partition() const { return partition_; }
+  const LinkTraffic& traffic() const { return link_.traffic(); }
+
+  /// Collective: runs `action` on rank 0; an InputError it throws is thrown on every rank.
+  template <class Action>
+  void on_root_as_input(Action&& action) {
+    std::string message;
+    if (root()) try {
+        action();
+      } catch (const InputError& e) {
+        message = e.what();
+      }
+    message = bytes_text(session_->broadcast(text_bytes(message)));
+    if (!message.empty()) throw InputError(message);
+  }
+  /// Collective: runs `action` on rank 0; a RunError it throws is thrown on every rank.
+  template <class Action>
+  void on_root_as_run(Action&& action) {
+    std::string failure;
+    if (root()) try {
+        action();
+      } catch (const RunError& e) {
+        failure = e.what();
+      }
+    link_.max_or_fail(0.0, failure.empty() ? nullptr : &failure);
+  }
+  /// Collective: whether rank 0 says `due`, and the largest stop signal any rank has seen.
+  std::pair<bool, int> agree(bool due, int signal);
+  /// Collective: the whole run on rank 0 (the ledger summed over ranks); null on the others.
+  std::unique_ptr<GatheredRun> gather(const ExplicitSolver& solver);
+
+ private:
+  const MpiSession* session_;
+  CavityPartition partition_;
+  MpiLink link_;
+};
+
+}  // namespace pdamp

@@ -1,0 +1,132 @@
+#include "parallel/cavity_partition.h"
+
+#include <metis.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "core/error.h"
+
+namespace pdamp {
+namespace {
+
+/// The partition graph: a vertex per structural node (weight 1: its share of the structure's work)
+/// and per cavity (its work), an edge per spring between two nodes and per cavity to its master.
+struct PartitionGraph {
+  std::vector<std::vector<std::pair<int, int>>> adjacent;  // (vertex, links) both ways
+  std::vector<double> weight;
+  size_t cavities = 0;  // cavity c is vertex c; node k is vertex cavities + k
+  long long edges = 0;
+
+  void link(int a, int b) {
+    if (a == b) return;
+    for (int end = 0; end < 2; ++end) {
+      auto& list = adjacent[static_cast<size_t>(end == 0 ? a : b)];
+      const int other = end == 0 ? b : a;
+      auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == other; });
+      if (it == list.end())
+        list.push_back({other, 1});
+      else
+        ++it->second;
+    }
+    ++edges;
+  }
+};
+
+PartitionGraph partition_graph(const Model& model, const std::vector<double>& cavity_weight) {
+  PartitionGraph g;
+  g.cavities = model.cavities.size();
+  std::set<int> particle_nodes;  // particle centres are not structure
+  for (const ParticleSphere& s : model.particles) particle_nodes.insert(s.node);
+  std::map<int, int> vertex_of_node;
+  for (const Node& n : model.nodes)
+    if (!particle_nodes.count(n.id) && !vertex_of_node.count(n.id))
+      vertex_of_node[n.id] = static_cast<int>(g.cavities + vertex_of_node.size());
+  g.adjacent.resize(g.cavities + vertex_of_node.size());
+  g.weight.assign(g.adjacent.size(), 1.0);
+  for (size_t c = 0; c < g.cavities; ++c) {
+    g.weight[c] = cavity_weight[c];
+    const auto master = vertex_of_node.find(model.cavities[c].master_node);
+    if (master != vertex_of_node.end()) g.link(static_cast<int>(c), master->second);
+  }
+  for (const SpringElement& s : model.springs) {
+    const auto a = vertex_of_node.find(s.node1), b = vertex_of_node.find(s.node2);
+    if (a != vertex_of_node.end() && b != vertex_of_node.end()) g.link(a->second, b->second);
+  }
+  return g;
+}
+
+}  // namespace
+
+double CavityPartition::imbalance() const {
+  if (rank_weight.empty()) return 1.0;
+  const double total = std::accumulate(rank_weight.begin(), rank_weight.end(), 0.0);
+  if (total <= 0.0) return 1.0;
+  return *std::max_element(rank_weight.begin(), rank_weight.end()) /
+         (total / static_cast<double>(rank_weight.size()));
+}
+
+std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries) {
+  std::map<int, size_t> index;
+  for (size_t c = 0; c < model.cavities.size(); ++c) index[model.cavities[c].id] = c;
+  std::vector<double> weight(model.cavities.size(), 0.0);
+  for (const ParticleSphere& s : model.particles) weight[index.at(s.cavity)] += 1.0;
+  for (size_t c = 0; c < entries.size() && c < weight.size(); ++c) weight[c] += static_cast<double>(entries[c]);
+  // An empty cavity still costs its walls' bookkeeping: never a zero weight (METIS needs > 0).
+  for (double& w : weight) w = std::max(w, 1.0);
+  return weight;
+}
+
+CavityPartition partition_cavities(const Model& model, int ranks, const std::vector<double>& weight) {
+  const int n = static_cast<int>(model.cavities.size());
+  CavityPartition p;
+  p.owner.assign(static_cast<size_t>(n), 0);
+  p.rank_weight.assign(static_cast<size_t>(std::max(ranks, 1)), 0.0);
+  const PartitionGraph g = partition_graph(model, weight);
+  std::vector<int> part(g.adjacent.size(), 0);
+  if (ranks <= 1) {
+    p.method = "one rank";
+  } else if (n <= ranks) {
+    for (int c = 0; c < n; ++c) part[static_cast<size_t>(c)] = c;
+    p.method = "one cavity per rank (" + std::to_string(n) + " cavities, " + std::to_string(ranks) + " ranks)";
+  } else {
+    std::vector<idx_t> xadj{0}, adjncy, adjwgt, vwgt;
+    for (size_t v = 0; v < g.adjacent.size(); ++v) {
+      for (const auto& [other, links] : g.adjacent[v]) {
+        adjncy.push_back(other);
+        adjwgt.push_back(links);
+      }
+      xadj.push_back(static_cast<idx_t>(adjncy.size()));
+      // METIS's weights are integers: the work in units that keep 1e9 in range.
+      vwgt.push_back(static_cast<idx_t>(std::clamp(g.weight[v], 1.0, 1e9)));
+    }
+    idx_t vertices = static_cast<idx_t>(g.adjacent.size()), constraints = 1, parts = ranks, cut = 0;
+    std::vector<idx_t> metis_part(g.adjacent.size(), 0);
+    idx_t options[METIS_NOPTIONS];
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_SEED] = 1;  // the same partition every run
+    const int status =
+        METIS_PartGraphKway(&vertices, &constraints, xadj.data(), adjncy.empty() ? nullptr : adjncy.data(),
+                            vwgt.data(), nullptr, adjwgt.empty() ? nullptr : adjwgt.data(), &parts, nullptr, nullptr,
+                            options, &cut, metis_part.data());
+    if (status != METIS_OK)
+      throw RunError("METIS could not split " + std::to_string(n) + " cavities among " + std::to_string(ranks) +
+                     " ranks (status " + std::to_string(status) + ")");
+    for (size_t v = 0; v < part.size(); ++v) part[v] = static_cast<int>(metis_part[v]);
+    p.method = "METIS k-way on the graph of " + std::to_string(n) + " cavities, " +
+               std::to_string(g.adjacent.size() - g.cavities) + " structural nodes and " + std::to_string(g.edges) +
+               " links (springs, cavity to master node)";
+  }
+  for (int c = 0; c < n; ++c) {
+    p.owner[static_cast<size_t>(c)] = part[static_cast<size_t>(c)];
+    p.rank_weight[static_cast<size_t>(part[static_cast<size_t>(c)])] += weight[static_cast<size_t>(c)];
+  }
+  for (size_t v = 0; v < g.adjacent.size(); ++v)
+    for (const auto& [other, links] : g.adjacent[v])
+      if (static_cast<size_t>(other) > v && part[v] != part[static_cast<size_t>(other)]) p.cut_links += links;
+  return p;
+}
+
+}  // namespace pdamp

@@ -1,0 +1,33 @@
+#pragma once
+// Which rank holds which cavity in a run over several ranks. Particles never leave their cavity and
+// cavities meet only through the structure, so whole cavities are the pieces: METIS splits the
+// graph of the cavities (weighted by their work) and the structural nodes (weight 1), whose edges
+// are the springs and each cavity's tie to its master node, so that cavities close in the
+// structure tend to share a rank. The structure itself is stepped on every rank today
+// (solver/rank_link.h), so a cut link costs no message; it will once the structure is split too.
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+
+namespace pdamp {
+
+struct CavityPartition {
+  std::vector<int> owner;           ///< rank of each cavity, in model order
+  std::vector<double> rank_weight;  ///< the cavities' weights summed per rank
+  long long cut_links = 0;          ///< structural links between cavities on different ranks
+  std::string method;               ///< how it was made, for the log
+
+  /// The heaviest rank's weight over the mean (1: perfect balance).
+  double imbalance() const;
+};
+
+/// Each cavity's work: its particles plus its contact-list entries (pairs and walls), or its
+/// particles alone before any list exists (`entries` empty).
+std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries = {});
+
+/// Splits the cavities among `ranks` ranks (>= 1). The same input gives the same partition
+/// (METIS with a fixed seed). With no more cavities than ranks, cavity c goes to rank c.
+CavityPartition partition_cavities(const Model& model, int ranks, const std::vector<double>& weight);
+
+}  // namespace pdamp

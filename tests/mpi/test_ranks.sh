@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# One run over MPI ranks against the serial run (issue 13; docs/scaling.md), run by ctest when pdamp
+# is built with MPI:
+#
+#   tests/mpi/test_ranks.sh PDAMP CASE     CASE: cavities, restart, single_cavity, failure
+#
+# cavities       the 16-cavity deck serially and at 2 and 3 ranks: history.csv and the frames
+#                byte-identical, energy.csv within 1e-12 of the ledger's largest value
+# restart        a restart file written under 2 ranks continued serially and under 3 ranks, one
+#                written serially continued under 2: each continuation's history is the
+#                uninterrupted serial run's, byte for byte
+# single_cavity  the 2 000-sphere bed and the 64-sphere damper (one cavity each) at 2 ranks
+# failure        a particle that escapes on one rank, and a bad deck: every rank stops, the
+#                message is printed once, exit status 1 and 2
+set -euo pipefail
+pdamp=$(realpath "$1")
+case_name=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mpi() {
+  local ranks=$1
+  shift
+  timeout 300 mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$pdamp" "$@"
+}
+fail() {
+  echo "FAILED: $*" >&2
+  exit 1
+}
+same() {  # same FILE_A FILE_B WHAT
+  cmp -s "$1" "$2" || fail "$3: $1 and $2 differ ($(cmp "$1" "$2" 2>&1 | head -1))"
+}
+# Every value of two energy.csv files within 1e-12 of the largest magnitude in the first.
+energies_agree() {
+  python3 - "$1" "$2" <<'PY' || fail "energy.csv: $1 and $2 differ beyond 1e-12 of the ledger's largest value"
+import csv, sys
+a = [[float(v) for v in row] for row in list(csv.reader(open(sys.argv[1])))[1:]]
+b = [[float(v) for v in row] for row in list(csv.reader(open(sys.argv[2])))[1:]]
+assert len(a) == len(b) and len(a) >= 2, (len(a), len(b))
+scale = max(abs(v) for row in a for v in row[1:])
+worst = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
+print(f"energy.csv: {len(a)} rows, largest difference {worst:.3g} = {worst / scale:.3g} of the ledger's largest value")
+sys.exit(0 if worst <= 1e-12 * scale else 1)
+PY
+}
+# The rows of history file $2 (a continuation from time $3) are the rows of $1 from $3 on.
+continues() {
+  local from
+  from=$(awk -F, -v t="$3" 'NR > 1 && $1 >= t - 1e-6 { print NR; exit }' "$1")
+  [ -n "$from" ] || fail "no row at t >= $3 in $1"
+  tail -n +"$from" "$1" > "$work/expected_tail"
+  tail -n +2 "$2" > "$work/actual_tail"
+  [ "$(wc -l < "$work/actual_tail")" -gt 10 ] || fail "$2 holds too few rows"
+  same "$work/expected_tail" "$work/actual_tail" "$4"
+}
+
+cavities=$root/input_decks/studies/ranks/sixteen_cavities.k
+case "$case_name" in
+  cavities)
+    "$pdamp" run "$cavities" -D T_END=0.015 -o "$work/serial" > /dev/null
+    for ranks in 2 3; do
+      mpi $ranks run "$cavities" -D T_END=0.015 -o "$work/ranks$ranks" > "$work/out$ranks"
+      [ "$(grep -c 'pdamp: done' "$work/out$ranks")" = 1 ] || fail "$ranks ranks: 'done' printed other than once"
+      grep -q "^Ranks: $ranks (MPI)" "$work/ranks$ranks/pdamp.log" || fail "$ranks ranks: the log names no ranks"
+      same "$work/serial/history.csv" "$work/ranks$ranks/history.csv" "history.csv at $ranks ranks"
+      for frame in "$work"/serial/frames/*; do
+        same "$frame" "$work/ranks$ranks/frames/$(basename "$frame")" "frame at $ranks ranks"
+      done
+      energies_agree "$work/serial/energy.csv" "$work/ranks$ranks/energy.csv"
+      # One set of outputs: nothing per rank.
+      [ "$(ls "$work/ranks$ranks" | sort | tr '\n' ' ')" = "$(ls "$work/serial" | sort | tr '\n' ' ')" ] ||
+        fail "$ranks ranks wrote other files than the serial run"
+    done
+    echo "16 cavities: history and frames identical at 2 and 3 ranks"
+    ;;
+  restart)
+    "$pdamp" run "$cavities" -o "$work/serial" > /dev/null
+    mpi 2 run "$cavities" -o "$work/two" > /dev/null
+    "$pdamp" run --restart "$work/two/restart_000001.h5" "$cavities" -o "$work/two_then_serial" > /dev/null
+    mpi 3 run --restart "$work/two/restart_000001.h5" "$cavities" -o "$work/two_then_three" > /dev/null
+    mpi 2 run --restart "$work/serial/restart_000001.h5" "$cavities" -o "$work/serial_then_two" > /dev/null
+    for continued in two_then_serial two_then_three serial_then_two; do
+      continues "$work/serial/history.csv" "$work/$continued/history.csv" 0.01 "history of $continued"
+    done
+    echo "restart files continue under any rank count with the serial run's history"
+    ;;
+  single_cavity)
+    bed=$root/input_decks/studies/ranks/settling_bed_2000.k
+    "$pdamp" run "$bed" -D STEPS=6000 -o "$work/bed1" > /dev/null
+    mpi 2 run "$bed" -D STEPS=6000 -o "$work/bed2" > /dev/null
+    same "$work/bed1/history.csv" "$work/bed2/history.csv" "2 000-sphere bed history"
+    energies_agree "$work/bed1/energy.csv" "$work/bed2/energy.csv"
+    damper=$root/input_decks/paper/figure6c_64_spheres.k
+    "$pdamp" run "$damper" -D NSTEP=2 -D DWELL=0.003 -o "$work/d1" > /dev/null
+    mpi 2 run "$damper" -D NSTEP=2 -D DWELL=0.003 -o "$work/d2" > /dev/null
+    same "$work/d1/history.csv" "$work/d2/history.csv" "64-sphere damper history"
+    energies_agree "$work/d1/energy.csv" "$work/d2/energy.csv"
+    echo "one-cavity decks identical at 2 ranks"
+    ;;
+  failure)
+    # A sphere of the last cavity (not rank 0's) thrown at 1 km/s leaves its box.
+    sed 's/^\*END$/*INITIAL_VELOCITY_NODE\n2512, 0, 0, 1000.0\n*END/' "$cavities" > "$work/thrown.k"
+    status=0
+    mpi 3 run "$work/thrown.k" -D T_END=0.01 -o "$work/escape" > "$work/escape.out" 2> "$work/escape.err" ||
+      status=$?
+    [ $status = 1 ] || fail "an escaping particle: exit status $status, not 1"
+    [ "$(grep -c 'run failed' "$work/escape.err")" = 1 ] || fail "the failure was printed other than once: $(cat "$work/escape.err")"
+    grep -q "Run failed" "$work/escape/pdamp.log" || fail "the log does not say the run failed"
+    status=0
+    printf '*KEYWORD\n*NODE\n1, 0, 0, x\n*END\n' > "$work/bad.k"
+    mpi 2 run "$work/bad.k" -o "$work/bad" > "$work/bad.out" 2> "$work/bad.err" || status=$?
+    [ $status = 2 ] || fail "a bad deck: exit status $status, not 2"
+    [ "$(grep -c 'error' "$work/bad.err")" = 1 ] || fail "the error was printed other than once: $(cat "$work/bad.err")"
+    [ ! -e "$work/bad" ] || fail "a bad deck wrote outputs"
+    echo "failures stop every rank, printed once: $(cat "$work/escape.err")"
+    ;;
+  *)
+    echo "usage: tests/mpi/test_ranks.sh PDAMP cavities|restart|single_cavity|failure" >&2
+    exit 2
+    ;;
+esac
