@@ -25,7 +25,9 @@ start=$SECONDS
 # OpenGL driver that VTK loads and unloads again: LSan cannot name a module gone by exit, so no
 # suppression can match it. They run with ASan and UBSan but without leak detection.
 rendering='frf of a stepped sweep|ring-down of a linear free decay|^plot: |^plot command: (columns|pdamp frf)|^render: (with no display|--every)'
-ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$rendering"
+# Not the MPI cases (tests/mpi): Open MPI's own start-up under ASan is not what they check, and the
+# partition and state code they run is run by the unit tests here; the MPI calls are not.
+ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$rendering|^mpi: "
 ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -R "$rendering"
 echo "sanitizers: suite passed in $((SECONDS - start)) s"
 

@@ -29,6 +29,7 @@ const char* kUsage = R"(pdamp: explicit particle-damping simulation
 
 Usage:
   pdamp run DECK [-o OUTDIR] [-D name=value]... [--threads N] [--restart FILE] [--force]
+            [--imbalance X]
                                         run a deck; outputs in OUTDIR (default: the deck's
                                         name without extension, beside the deck): a new or
                                         empty folder or an earlier run's (marked by its
@@ -38,7 +39,10 @@ Usage:
                                         --threads N (default: OMP_NUM_THREADS, else 1) runs
                                         the phases big enough to gain on N threads, with the
                                         same bits out for any N; --thread-every-phase threads
-                                        every phase whatever its size
+                                        every phase whatever its size; under mpirun -np P, one
+                                        run over P ranks (whole cavities per rank, split again
+                                        when the heaviest passes --imbalance X times the mean,
+                                        default 1.1), the serial run's trajectories
   pdamp check DECK [-D name=value]...   read and validate a deck, print the model summary
   pdamp render OUTDIR [--every K] [--size WxH] [--movie FILE.mp4] [--fps F]
                                         PNG frames of a run's *DATABASE_VTK output in

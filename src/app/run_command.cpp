@@ -21,7 +21,7 @@ int thread_count(const std::string& text, const std::string& what) {
 }  // namespace
 
 int run_command(const CommandLine& cl) {
-  cl.accept_only({"-o", "--threads", "--thread-every-phase", "--restart", "--force"});
+  cl.accept_only({"-o", "--threads", "--thread-every-phase", "--restart", "--force", "--imbalance"});
   if (cl.positional.size() != 1) throw InputError("run: give exactly one deck (pdamp run DECK [-o OUTDIR])");
   RunRequest request;
   if (cl.has_option("--threads")) {
@@ -37,6 +37,14 @@ int run_command(const CommandLine& cl) {
   request.force = cl.has_option("--force");
   request.overrides = cl.overrides;
   request.restart = cl.option("--restart");
+  if (cl.has_option("--imbalance")) {
+    const auto limit = parse_real(cl.option("--imbalance"));
+    if (!limit || !(*limit >= 1.0 && *limit <= 1e6))
+      throw InputError("--imbalance " + cl.option("--imbalance") +
+                       ": expected a number from 1 to 1e6 (the heaviest "
+                       "rank's work over the mean)");
+    request.imbalance_limit = *limit;
+  }
   if (!built_with_mpi() && announced_ranks() > 1)
     throw InputError(
         "run: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun every process "

@@ -172,7 +172,9 @@ void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
   log.line("Communication (rank 0, the solver's link): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
            format_significant(static_cast<double>(t.bytes) * per_step) +
-           " bytes sent per step; outputs gathered apart");
+           " bytes sent per step; outputs gathered apart; cavities split again " +
+           std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +
+           " steps)");
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.
@@ -299,6 +301,9 @@ RunOutcome run_job(const RunRequest& request) {
     }
     while (!solver.finished()) {
       solver.step();
+      if (ranks && solver.steps() % kRebalanceSteps == 0)
+        if (const std::string moved = ranks->rebalance(solver, request.imbalance_limit); !moved.empty() && root)
+          log->line(moved);
       bool due = true;
       int signal = stop_requested();
       if (ranks) std::tie(due, signal) = ranks->agree(schedule.any_due(solver.time(), solver.dt()), signal);

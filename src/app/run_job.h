@@ -34,6 +34,9 @@ struct RunRequest {
   /// Under mpirun with several ranks: one run over all of them (each holds some cavities); null or
   /// a single rank: the whole run here.
   const MpiSession* ranks = nullptr;
+  /// --imbalance: under mpirun, the heaviest rank's work over the mean beyond which the cavities
+  /// are split among the ranks again (app/run_ranks.h).
+  double imbalance_limit = 1.1;
 };
 
 struct RunOutcome {

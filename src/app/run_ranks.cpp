@@ -1,12 +1,16 @@
 #include "app/run_ranks.h"
 
+#include "core/text.h"
 #include "parallel/state_bytes.h"
 #include "parallel/state_partition.h"
 
 namespace pdamp {
 
 RunRanks::RunRanks(const MpiSession& session, const Model& model)
-    : session_(&session), partition_(partition_cavities(model, session.size(), cavity_weights(model))), link_(session) {}
+    : session_(&session),
+      model_(&model),
+      partition_(partition_cavities(model, session.size(), cavity_weights(model))),
+      link_(session) {}
 
 std::pair<bool, int> RunRanks::agree(bool due, int signal) {
   const std::vector<long long> all = session_->max({root() && due ? 1LL : 0LL, signal});
@@ -20,6 +24,39 @@ std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver) {
   std::vector<SolverState> states;
   for (const auto& bytes : parts) states.push_back(state_from_bytes(bytes));
   return std::make_unique<GatheredRun>(solver, whole_state(states), energy);
+}
+
+std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
+  // Each cavity's entries are counted by its rank alone (zero elsewhere): the sum over ranks is
+  // every rank's same list, so every rank takes the same decision.
+  const std::vector<long long> mine = solver.entries_per_cavity();
+  const std::vector<double> all = session_->all_gather(std::vector<double>(mine.begin(), mine.end()));
+  std::vector<long long> entries(mine.size(), 0);
+  for (size_t r = 0; r < static_cast<size_t>(size()); ++r)
+    for (size_t c = 0; c < mine.size(); ++c) entries[c] += static_cast<long long>(all[r * mine.size() + c]);
+  const std::vector<double> weight = cavity_weights(*model_, entries);
+  CavityPartition now = partition_;
+  now.rank_weight.assign(now.rank_weight.size(), 0.0);
+  for (size_t c = 0; c < weight.size(); ++c) now.rank_weight[static_cast<size_t>(now.owner[c])] += weight[c];
+  if (now.imbalance() <= limit) return "";
+  CavityPartition next = partition_cavities(*model_, size(), weight);
+  if (next.imbalance() > 0.95 * now.imbalance()) return "";
+
+  // The whole state through rank 0, then each rank takes its new part.
+  const auto parts = session_->gather(state_bytes(solver.save_state()));
+  std::vector<unsigned char> whole;
+  if (root()) {
+    std::vector<SolverState> states;
+    for (const auto& bytes : parts) states.push_back(state_from_bytes(bytes));
+    whole = state_bytes(whole_state(states));
+  }
+  const SolverState state = state_from_bytes(session_->broadcast(std::move(whole)));
+  partition_ = next;
+  solver.take_cavities(share(), part_of_state(state, partition_.owner, rank()));
+  ++repartitions_;
+  return "Ranks: split again at t = " + format_real(solver.time()) + " (step " + std::to_string(solver.steps()) +
+         "): imbalance " + format_significant(now.imbalance()) + " > " + format_significant(limit) + " -> " +
+         format_significant(next.imbalance()) + " by " + next.method;
 }
 
 }  // namespace pdamp

@@ -16,6 +16,9 @@
 
 namespace pdamp {
 
+/// Steps between two checks of the ranks' balance.
+constexpr long long kRebalanceSteps = 1000;
+
 class RunRanks {
  public:
   /// Splits the model's cavities among the session's ranks (the same partition on every rank).
@@ -57,9 +60,18 @@ class RunRanks {
   /// Collective: the whole run on rank 0 (the ledger summed over ranks); null on the others.
   std::unique_ptr<GatheredRun> gather(const ExplicitSolver& solver);
 
+  /// Collective, every kRebalanceSteps steps: when the heaviest rank's work (its cavities'
+  /// particles and list entries now) passes `limit` times the mean and METIS finds a split at
+  /// least 5 % better, the cavities move to their new ranks (the whole state through rank 0).
+  /// Returns a line for the log when they moved, else "". The trajectories stay the serial bits.
+  std::string rebalance(ExplicitSolver& solver, double limit);
+  int repartitions() const { return repartitions_; }
+
  private:
   const MpiSession* session_;
+  const Model* model_;
   CavityPartition partition_;
+  int repartitions_ = 0;
   MpiLink link_;
 };
 

@@ -64,8 +64,7 @@ double CavityPartition::imbalance() const {
   if (rank_weight.empty()) return 1.0;
   const double total = std::accumulate(rank_weight.begin(), rank_weight.end(), 0.0);
   if (total <= 0.0) return 1.0;
-  return *std::max_element(rank_weight.begin(), rank_weight.end()) /
-         (total / static_cast<double>(rank_weight.size()));
+  return *std::max_element(rank_weight.begin(), rank_weight.end()) / (total / static_cast<double>(rank_weight.size()));
 }
 
 std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries) {
@@ -107,10 +106,9 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_SEED] = 1;  // the same partition every run
-    const int status =
-        METIS_PartGraphKway(&vertices, &constraints, xadj.data(), adjncy.empty() ? nullptr : adjncy.data(),
-                            vwgt.data(), nullptr, adjwgt.empty() ? nullptr : adjwgt.data(), &parts, nullptr, nullptr,
-                            options, &cut, metis_part.data());
+    const int status = METIS_PartGraphKway(
+        &vertices, &constraints, xadj.data(), adjncy.empty() ? nullptr : adjncy.data(), vwgt.data(), nullptr,
+        adjwgt.empty() ? nullptr : adjwgt.data(), &parts, nullptr, nullptr, options, &cut, metis_part.data());
     if (status != METIS_OK)
       throw RunError("METIS could not split " + std::to_string(n) + " cavities among " + std::to_string(ranks) +
                      " ranks (status " + std::to_string(status) + ")");

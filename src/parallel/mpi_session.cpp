@@ -94,8 +94,7 @@ std::vector<unsigned char> MpiSession::broadcast(std::vector<unsigned char> byte
 
 std::vector<long long> MpiSession::max(std::vector<long long> values) const {
   if (initialised_)
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG_LONG, MPI_MAX,
-                  MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD);
   return values;
 }
 

@@ -99,6 +99,11 @@ class ExplicitSolver final : public RunView {
   /// RunError when the state does not fit this model (sizes, dt, history stride).
   SolverState save_state() const override;
   void restore_state(const SolverState& s);
+  /// A run over ranks that splits its cavities anew: this rank now holds `share`'s cavities, whose
+  /// state is `part` (parallel/state_partition.h). Throws RunError as restore_state does.
+  void take_cavities(RankShare share, const SolverState& part);
+  /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
+  std::vector<long long> entries_per_cavity() const;
   int particle_index(int node_id) const override;
   const RankShare& share() const { return share_; }
   const Vec3& initial_position(int node_id) const override { return x0_.at(node_id); }

@@ -121,4 +121,17 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   choose_contact_threads();
 }
 
+void ExplicitSolver::take_cavities(RankShare share, const SolverState& part) {
+  share_ = std::move(share);
+  particles_.resize(part.particles.size());  // restore_state checks the part against this count
+  restore_state(part);
+}
+
+std::vector<long long> ExplicitSolver::entries_per_cavity() const {
+  std::vector<long long> entries(cavity_offset_.size(), 0);
+  for (const PairEntry& e : lists_.pairs) ++entries[static_cast<size_t>(particles_.cavity[static_cast<size_t>(e.i)])];
+  for (const WallEntry& e : lists_.walls) ++entries[static_cast<size_t>(particles_.cavity[static_cast<size_t>(e.i)])];
+  return entries;
+}
+
 }  // namespace pdamp

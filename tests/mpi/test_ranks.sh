@@ -5,7 +5,8 @@
 #   tests/mpi/test_ranks.sh PDAMP CASE     CASE: cavities, restart, single_cavity, failure
 #
 # cavities       the 16-cavity deck serially and at 2 and 3 ranks: history.csv and the frames
-#                byte-identical, energy.csv within 1e-12 of the ledger's largest value
+#                byte-identical, energy.csv within 1e-12 of the ledger's largest value; at 3 ranks
+#                with the cavities moved among the ranks (--imbalance 1.0), history identical
 # restart        a restart file written under 2 ranks continued serially and under 3 ranks, one
 #                written serially continued under 2: each continuation's history is the
 #                uninterrupted serial run's, byte for byte
@@ -71,7 +72,12 @@ case "$case_name" in
       [ "$(ls "$work/ranks$ranks" | sort | tr '\n' ' ')" = "$(ls "$work/serial" | sort | tr '\n' ' ')" ] ||
         fail "$ranks ranks wrote other files than the serial run"
     done
-    echo "16 cavities: history and frames identical at 2 and 3 ranks"
+    # --imbalance 1: the cavities move among the ranks at every check that finds a better split.
+    mpi 3 run "$cavities" -D T_END=0.015 --imbalance 1.0 -o "$work/moved" > /dev/null
+    moves=$(grep -c "^Ranks: split again" "$work/moved/pdamp.log" || true)
+    [ "$moves" -ge 1 ] || fail "--imbalance 1.0: the cavities never moved"
+    same "$work/serial/history.csv" "$work/moved/history.csv" "history.csv with the cavities moved $moves times"
+    echo "16 cavities: history and frames identical at 2 and 3 ranks, and with the cavities moved $moves times"
     ;;
   restart)
     "$pdamp" run "$cavities" -o "$work/serial" > /dev/null
