@@ -172,7 +172,8 @@ void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
   log.line("Communication (rank 0, the solver's link): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
            format_significant(static_cast<double>(t.bytes) * per_step) +
-           " bytes sent per step; outputs gathered apart; cavities split again " +
+           " bytes sent per step; outputs: " + std::to_string(ranks.gathers()) + " gathers of the whole state, " +
+           format_significant(static_cast<double>(ranks.gathered_bytes())) + " bytes received; cavities split again " +
            std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +
            " steps)");
 }

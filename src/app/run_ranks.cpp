@@ -20,9 +20,13 @@ std::pair<bool, int> RunRanks::agree(bool due, int signal) {
 std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver) {
   const EnergyLedger energy = solver.energy();  // collective
   const auto parts = session_->gather(state_bytes(solver.save_state()));
+  ++gathers_;
   if (!root()) return nullptr;
   std::vector<SolverState> states;
-  for (const auto& bytes : parts) states.push_back(state_from_bytes(bytes));
+  for (const auto& bytes : parts) {
+    gathered_bytes_ += static_cast<long long>(bytes.size());
+    states.push_back(state_from_bytes(bytes));
+  }
   return std::make_unique<GatheredRun>(solver, whole_state(states), energy);
 }
 

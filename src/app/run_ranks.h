@@ -31,6 +31,9 @@ class RunRanks {
   RankShare share() { return {&link_, partition_.owner, session_->rank()}; }
   const CavityPartition& partition() const { return partition_; }
   const LinkTraffic& traffic() const { return link_.traffic(); }
+  /// The whole-state gathers for the outputs (and moves), and the bytes rank 0 received in them.
+  long long gathers() const { return gathers_; }
+  long long gathered_bytes() const { return gathered_bytes_; }
 
   /// Collective: runs `action` on rank 0; an InputError it throws is thrown on every rank.
   template <class Action>
@@ -72,6 +75,7 @@ class RunRanks {
   const Model* model_;
   CavityPartition partition_;
   int repartitions_ = 0;
+  long long gathers_ = 0, gathered_bytes_ = 0;
   MpiLink link_;
 };
 

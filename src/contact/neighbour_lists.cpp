@@ -119,10 +119,19 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
   for (PairEntry& e : pairs) e.slot = take(pair_key(e.i_node, e.j_node));
 
   walls.clear();
+  // Each cavity's walls, in wall order: a particle meets only its own cavity's (thousands of
+  // cavities would otherwise cost every particle every wall at every build).
+  std::vector<std::vector<size_t>> walls_of;
+  for (size_t w = 0; w < wall_primitives.size(); ++w) {
+    const size_t c = static_cast<size_t>(wall_primitives[w].cavity);
+    if (c >= walls_of.size()) walls_of.resize(c + 1);
+    walls_of[c].push_back(w);
+  }
+  for (size_t k = 0; k < n; ++k)
+    if (static_cast<size_t>(p.cavity[k]) >= walls_of.size()) walls_of.resize(static_cast<size_t>(p.cavity[k]) + 1);
   for (size_t k = 0; k < n; ++k) {
-    for (size_t w = 0; w < wall_primitives.size(); ++w) {
+    for (size_t w : walls_of[static_cast<size_t>(p.cavity[k])]) {
       const WallPrimitive& wall = wall_primitives[w];
-      if (wall.cavity != p.cavity[k]) continue;
       const WallContact c = wall_contact(wall, p.x[k] - cavity_offset[static_cast<size_t>(wall.cavity)], p.radius[k]);
       if (c.overlap > -skin)
         walls.push_back({static_cast<int>(k), static_cast<int>(w), take(wall_key(p.node_id[k], static_cast<int>(w))),

@@ -4,7 +4,7 @@
 #
 #   tests/mpi/test_ranks.sh PDAMP CASE     CASE: cavities, restart, single_cavity, failure
 #
-# cavities       the 16-cavity deck serially and at 2 and 3 ranks: history.csv and the frames
+# cavities       the 16-cavity deck serially and at 2, 3 and 4 ranks: history.csv and the frames
 #                byte-identical, energy.csv within 1e-12 of the ledger's largest value; at 3 ranks
 #                with the cavities moved among the ranks (--imbalance 1.0), history identical
 # restart        a restart file written under 2 ranks continued serially and under 3 ranks, one
@@ -59,7 +59,7 @@ cavities=$root/input_decks/studies/ranks/sixteen_cavities.k
 case "$case_name" in
   cavities)
     "$pdamp" run "$cavities" -D T_END=0.015 -o "$work/serial" > /dev/null
-    for ranks in 2 3; do
+    for ranks in 2 3 4; do  # 4: oversubscribed on a 2-core machine, for correctness only
       mpi $ranks run "$cavities" -D T_END=0.015 -o "$work/ranks$ranks" > "$work/out$ranks"
       [ "$(grep -c 'pdamp: done' "$work/out$ranks")" = 1 ] || fail "$ranks ranks: 'done' printed other than once"
       grep -q "^Ranks: $ranks (MPI)" "$work/ranks$ranks/pdamp.log" || fail "$ranks ranks: the log names no ranks"
@@ -77,7 +77,7 @@ case "$case_name" in
     moves=$(grep -c "^Ranks: split again" "$work/moved/pdamp.log" || true)
     [ "$moves" -ge 1 ] || fail "--imbalance 1.0: the cavities never moved"
     same "$work/serial/history.csv" "$work/moved/history.csv" "history.csv with the cavities moved $moves times"
-    echo "16 cavities: history and frames identical at 2 and 3 ranks, and with the cavities moved $moves times"
+    echo "16 cavities: history and frames identical at 2, 3 and 4 ranks, and with the cavities moved $moves times"
     ;;
   restart)
     "$pdamp" run "$cavities" -o "$work/serial" > /dev/null
