@@ -22,7 +22,8 @@ trap 'rm -rf "$work"' EXIT
 mpi() {
   local ranks=$1
   shift
-  timeout 300 mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$pdamp" "$@"
+  # Ranks that wait yield the core: on a busy machine, busy-polling ranks starve the one that works.
+  timeout 600 mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np "$ranks" "$pdamp" "$@"
 }
 fail() {
   echo "FAILED: $*" >&2
