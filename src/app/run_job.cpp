@@ -171,8 +171,8 @@ void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
   log.line("Communication (rank 0, the solver's link): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
-           format_significant(static_cast<double>(t.bytes) * per_step) +
-           " bytes sent per step; outputs: " + std::to_string(ranks.gathers()) + " gathers of the whole state, " +
+           format_significant(static_cast<double>(t.bytes) * per_step) + " bytes sent per step; outputs: " +
+           std::to_string(ranks.gathers()) + " gathers on rank 0 (the history nodes or the whole state), " +
            format_significant(static_cast<double>(ranks.gathered_bytes())) + " bytes received; cavities split again " +
            std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +
            " steps)");
@@ -279,22 +279,22 @@ RunOutcome run_job(const RunRequest& request) {
   // What the writers see: the solver itself, or under mpirun the whole run gathered on rank 0 (and
   // nothing elsewhere); `write` then runs on rank 0 and its failure stops every rank.
   std::unique_ptr<GatheredRun> gathered;
-  auto with_run = [&](auto&& write) {
+  auto with_run = [&](auto&& write, RunRanks::Need need = RunRanks::Need::Everything) {
     if (!ranks) return write(static_cast<const RunView&>(solver));
-    gathered = ranks->gather(solver);
+    gathered = ranks->gather(solver, need);
     ranks->on_root_as_run([&] { write(static_cast<const RunView&>(*gathered)); });
   };
   // The outputs between steps are the step's last phase in the log's performance table.
   size_t logged_changes = 0;
-  auto write_outputs = [&](bool due) {
+  auto write_outputs = [&](RunRanks::Need need) {
     if (root) log_step_changes(*log, solver, logged_changes);
-    if (!due) return;
+    if (need == RunRanks::Need::Nothing) return;
     solver.timer().start();
-    with_run([&](const RunView& run) { schedule.write_due(run); });
+    with_run([&](const RunView& run) { schedule.write_due(run); }, need);
     solver.timer().mark(Phase::Outputs);
   };
   try {
-    if (!restart) write_outputs(true);
+    if (!restart) write_outputs(RunRanks::Need::Everything);
     if (restart && !in_place) {
       solver.timer().start();
       with_run([&](const RunView& run) { schedule.start_new_folder(run); });
@@ -305,10 +305,13 @@ RunOutcome run_job(const RunRequest& request) {
       if (ranks && solver.steps() % kRebalanceSteps == 0)
         if (const std::string moved = ranks->rebalance(solver, request.imbalance_limit); !moved.empty() && root)
           log->line(moved);
-      bool due = true;
+      // Serially the schedule decides at once; under mpirun rank 0's decides for every rank.
+      RunRanks::Need need = RunRanks::Need::Everything;
       int signal = stop_requested();
-      if (ranks) std::tie(due, signal) = ranks->agree(schedule.any_due(solver.time(), solver.dt()), signal);
-      write_outputs(due);
+      if (ranks)
+        std::tie(need, signal) =
+            ranks->agree(RunRanks::need_of(schedule.due_names(solver.time(), solver.dt())), signal);
+      write_outputs(need);
       if (root) progress->update(solver.time(), solver.steps());
       if (signal) {
         if (ranks) gathered = ranks->gather(solver);
@@ -332,7 +335,8 @@ RunOutcome run_job(const RunRequest& request) {
       if (std::string(closing.what()) != e.what()) also = std::string("; closing the outputs: ") + closing.what();
     }
     log->line(std::string("Run failed: ") + e.what() + also);
-    log->performance(ranks && gathered ? static_cast<const RunView&>(*gathered) : solver, seconds_since(wall_start));
+    const bool whole_run = ranks && gathered && gathered->complete();
+    log->performance(whole_run ? static_cast<const RunView&>(*gathered) : solver, seconds_since(wall_start));
     throw;
   }
   outcome.wall_seconds = seconds_since(wall_start);

@@ -12,14 +12,36 @@ RunRanks::RunRanks(const MpiSession& session, const Model& model)
       partition_(partition_cavities(model, session.size(), cavity_weights(model))),
       link_(session) {}
 
-std::pair<bool, int> RunRanks::agree(bool due, int signal) {
-  const std::vector<long long> all = session_->max({root() && due ? 1LL : 0LL, signal});
-  return {all[0] != 0, static_cast<int>(all[1])};
+RunRanks::Need RunRanks::need_of(const std::vector<std::string>& due) {
+  Need need = Need::Nothing;
+  for (const std::string& name : due)
+    need = std::max(need, name == "history" || name == "energy" ? Need::HistoryNodes : Need::Everything);
+  return need;
 }
 
-std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver) {
+std::pair<RunRanks::Need, int> RunRanks::agree(Need need, int signal) {
+  const std::vector<long long> all = session_->max({root() ? static_cast<long long>(need) : 0LL, signal});
+  return {static_cast<Need>(all[0]), static_cast<int>(all[1])};
+}
+
+std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need need) {
   const EnergyLedger energy = solver.energy();  // collective
-  const auto parts = session_->gather(state_bytes(solver.save_state()));
+  const bool everything = need == Need::Everything;
+  SolverState mine;
+  if (everything) {
+    mine = solver.save_state();
+  } else {  // the history nodes' particles alone, whatever order: history.csv finds them by node id
+    std::vector<unsigned char> bytes;
+    size_t at = 0;
+    for (const HistoryNode& h : model_->outputs.history_nodes)
+      if (const int k = solver.particle_index(h.node); k >= 0) {
+        bytes.clear();
+        pack_entry(solver.particles(), static_cast<size_t>(k), bytes);
+        at = 0;
+        unpack_entry(mine.particles, bytes, at);
+      }
+  }
+  const auto parts = session_->gather(state_bytes(mine));
   ++gathers_;
   if (!root()) return nullptr;
   std::vector<SolverState> states;
@@ -27,7 +49,16 @@ std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver) {
     gathered_bytes_ += static_cast<long long>(bytes.size());
     states.push_back(state_from_bytes(bytes));
   }
-  return std::make_unique<GatheredRun>(solver, whole_state(states), energy);
+  if (everything) return std::make_unique<GatheredRun>(solver, whole_state(states), energy, true);
+  SolverState few;
+  for (const SolverState& s : states)
+    for (size_t k = 0; k < s.particles.size(); ++k) {
+      std::vector<unsigned char> bytes;
+      pack_entry(s.particles, k, bytes);
+      size_t at = 0;
+      unpack_entry(few.particles, bytes, at);
+    }
+  return std::make_unique<GatheredRun>(solver, std::move(few), energy, false);
 }
 
 std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {

@@ -58,10 +58,16 @@ class RunRanks {
       }
     link_.max_or_fail(0.0, failure.empty() ? nullptr : &failure);
   }
-  /// Collective: whether rank 0 says `due`, and the largest stop signal any rank has seen.
-  std::pair<bool, int> agree(bool due, int signal);
-  /// Collective: the whole run on rank 0 (the ledger summed over ranks); null on the others.
-  std::unique_ptr<GatheredRun> gather(const ExplicitSolver& solver);
+  /// What rank 0's writers need of the ranks at an output.
+  enum class Need { Nothing = 0, HistoryNodes = 1, Everything = 2 };
+  /// What the outputs `due` (schedule entry names) need: frames, results.h5 and restart files the
+  /// whole state, history and energy only the history nodes' particles and the ledger.
+  static Need need_of(const std::vector<std::string>& due);
+  /// Collective: rank 0's `need`, and the largest stop signal any rank has seen.
+  std::pair<Need, int> agree(Need need, int signal);
+  /// Collective: the run on rank 0 (the ledger summed over ranks) with the particles `need` says;
+  /// null on the others.
+  std::unique_ptr<GatheredRun> gather(const ExplicitSolver& solver, Need need = Need::Everything);
 
   /// Collective, every kRebalanceSteps steps: when the heaviest rank's work (its cavities'
   /// particles and list entries now) passes `limit` times the mean and METIS finds a split at

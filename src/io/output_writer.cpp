@@ -45,10 +45,11 @@ void OutputSchedule::write_due(const RunView& run) {
       true);
 }
 
-bool OutputSchedule::any_due(double time, double dt) const {
+std::vector<std::string> OutputSchedule::due_names(double time, double dt) const {
+  std::vector<std::string> names;
   for (const Entry& e : entries_)
-    if (entry_due(e.count, e.writer->interval(), time, dt)) return true;
-  return false;
+    if (entry_due(e.count, e.writer->interval(), time, dt)) names.push_back(e.name);
+  return names;
 }
 
 void OutputSchedule::finish(const RunView& run) {

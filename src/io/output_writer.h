@@ -42,9 +42,9 @@ class OutputSchedule {
   /// `name` identifies the entry in a restart file ("history", "energy", "vtk", "restart", ...).
   void add(std::unique_ptr<OutputWriter> writer, std::string name = "");
   void write_due(const RunView& run);
-  /// Whether write_due at this time and step would write anything (a run over ranks gathers its
-  /// state only then).
-  bool any_due(double time, double dt) const;
+  /// The entries write_due at this time and step would write (a run over ranks gathers its state
+  /// only then, and only what they need).
+  std::vector<std::string> due_names(double time, double dt) const;
   /// Writes every writer whose last output is older than now (the final state), then flushes.
   void finish(const RunView& run);
   /// Writes every writer now, its counts kept: a restart's first outputs into a new folder.
