@@ -38,24 +38,13 @@ class RunRanks {
   /// Collective: runs `action` on rank 0; an InputError it throws is thrown on every rank.
   template <class Action>
   void on_root_as_input(Action&& action) {
-    std::string message;
-    if (root()) try {
-        action();
-      } catch (const InputError& e) {
-        message = e.what();
-      }
-    message = bytes_text(session_->broadcast(text_bytes(message)));
+    const std::string message = bytes_text(session_->broadcast(text_bytes(failure_on_root<InputError>(action))));
     if (!message.empty()) throw InputError(message);
   }
   /// Collective: runs `action` on rank 0; a RunError it throws is thrown on every rank.
   template <class Action>
   void on_root_as_run(Action&& action) {
-    std::string failure;
-    if (root()) try {
-        action();
-      } catch (const RunError& e) {
-        failure = e.what();
-      }
+    const std::string failure = failure_on_root<RunError>(action);
     link_.max_or_fail(0.0, failure.empty() ? nullptr : &failure);
   }
   /// What rank 0's writers need of the ranks at an output.
@@ -77,6 +66,17 @@ class RunRanks {
   int repartitions() const { return repartitions_; }
 
  private:
+  /// Runs `action` on rank 0: the message of the Error it threw, else "".
+  template <class Error, class Action>
+  std::string failure_on_root(Action&& action) {
+    if (root()) try {
+        action();
+      } catch (const Error& e) {
+        return e.what();
+      }
+    return "";
+  }
+
   const MpiSession* session_;
   const Model* model_;
   CavityPartition partition_;
