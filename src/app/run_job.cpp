@@ -165,11 +165,11 @@ void log_ranks(RunLog& log, const RunRanks& ranks) {
            "; the structure is stepped on every rank; the trajectories are the serial run's bits");
 }
 
-/// What rank 0 sent to the others through the solvers' link, per step.
+/// What rank 0 sent to the others in the steps' collectives, per step, and in the outputs' gathers.
 void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
-  const LinkTraffic& t = ranks.traffic();
+  const LinkTraffic t = ranks.traffic();
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
-  log.line("Communication (rank 0, the solver's link): " +
+  log.line("Communication (rank 0; the solver's link and the loop's agreements): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
            format_significant(static_cast<double>(t.bytes) * per_step) + " bytes sent per step; outputs: " +
            std::to_string(ranks.gathers()) + " gathers on rank 0 (the history nodes or the whole state), " +

@@ -21,6 +21,8 @@ RunRanks::Need RunRanks::need_of(const std::vector<std::string>& due) {
 
 std::pair<RunRanks::Need, int> RunRanks::agree(Need need, int signal) {
   const std::vector<long long> all = session_->max({root() ? static_cast<long long>(need) : 0LL, signal});
+  ++loop_.collectives;
+  loop_.bytes += 2 * sizeof(long long);
   return {static_cast<Need>(all[0]), static_cast<int>(all[1])};
 }
 
@@ -66,6 +68,8 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   // every rank's same list, so every rank takes the same decision.
   const std::vector<long long> mine = solver.entries_per_cavity();
   const std::vector<double> all = session_->all_gather(std::vector<double>(mine.begin(), mine.end()));
+  ++loop_.collectives;
+  loop_.bytes += static_cast<long long>(mine.size() * sizeof(double));
   std::vector<long long> entries(mine.size(), 0);
   for (size_t r = 0; r < static_cast<size_t>(size()); ++r)
     for (size_t c = 0; c < mine.size(); ++c) entries[c] += static_cast<long long>(all[r * mine.size() + c]);

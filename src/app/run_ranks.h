@@ -30,7 +30,10 @@ class RunRanks {
   /// What this rank's solver holds.
   RankShare share() { return {&link_, partition_.owner, session_->rank()}; }
   const CavityPartition& partition() const { return partition_; }
-  const LinkTraffic& traffic() const { return link_.traffic(); }
+  /// What this rank sent in the step's collectives: the solver's link and the loop's agreements.
+  LinkTraffic traffic() const {
+    return {link_.traffic().collectives + loop_.collectives, link_.traffic().bytes + loop_.bytes};
+  }
   /// The whole-state gathers for the outputs (and moves), and the bytes rank 0 received in them.
   long long gathers() const { return gathers_; }
   long long gathered_bytes() const { return gathered_bytes_; }
@@ -81,6 +84,7 @@ class RunRanks {
   const Model* model_;
   CavityPartition partition_;
   int repartitions_ = 0;
+  LinkTraffic loop_;  // agree() and the balance checks
   long long gathers_ = 0, gathered_bytes_ = 0;
   MpiLink link_;
 };
