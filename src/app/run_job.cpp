@@ -169,7 +169,7 @@ void log_ranks(RunLog& log, const RunRanks& ranks) {
 void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
   const LinkTraffic t = ranks.traffic();
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
-  log.line("Communication (rank 0; the solver's link and the loop's agreements): " +
+  log.line("Communication (rank 0; the solver's link, which carries the loop's agreement, and the balance checks): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
            format_significant(static_cast<double>(t.bytes) * per_step) + " bytes sent per step; outputs: " +
            std::to_string(ranks.gathers()) + " gathers on rank 0 (the history nodes or the whole state), " +
@@ -293,6 +293,9 @@ RunOutcome run_job(const RunRequest& request) {
     with_run([&](const RunView& run) { schedule.write_due(run); }, need);
     solver.timer().mark(Phase::Outputs);
   };
+  if (ranks)
+    ranks->agree_at_each_step([&] { return RunRanks::need_of(schedule.due_names(solver.time(), solver.dt())); },
+                              stop_requested);
   try {
     if (!restart) write_outputs(RunRanks::Need::Everything);
     if (restart && !in_place) {
@@ -305,12 +308,11 @@ RunOutcome run_job(const RunRequest& request) {
       if (ranks && solver.steps() % kRebalanceSteps == 0)
         if (const std::string moved = ranks->rebalance(solver, request.imbalance_limit); !moved.empty() && root)
           log->line(moved);
-      // Serially the schedule decides at once; under mpirun rank 0's decides for every rank.
+      // Serially the schedule decides at once; under mpirun rank 0's decides for every rank, at
+      // the step's end.
       RunRanks::Need need = RunRanks::Need::Everything;
       int signal = stop_requested();
-      if (ranks)
-        std::tie(need, signal) =
-            ranks->agree(RunRanks::need_of(schedule.due_names(solver.time(), solver.dt())), signal);
+      if (ranks) std::tie(need, signal) = ranks->agreed();
       write_outputs(need);
       if (root) progress->update(solver.time(), solver.steps());
       if (signal) {

@@ -19,11 +19,16 @@ RunRanks::Need RunRanks::need_of(const std::vector<std::string>& due) {
   return need;
 }
 
-std::pair<RunRanks::Need, int> RunRanks::agree(Need need, int signal) {
-  const std::vector<long long> all = session_->max({root() ? static_cast<long long>(need) : 0LL, signal});
-  ++loop_.collectives;
-  loop_.bytes += 2 * sizeof(long long);
-  return {static_cast<Need>(all[0]), static_cast<int>(all[1])};
+void RunRanks::agree_at_each_step(std::function<Need()> need, std::function<int()> signal) {
+  link_.set_agreement([this, need = std::move(need), signal = std::move(signal)] {
+    return std::vector<double>{root() ? static_cast<double>(need()) : 0.0, static_cast<double>(signal())};
+  });
+}
+
+std::pair<RunRanks::Need, int> RunRanks::agreed() const {
+  const std::vector<double>& a = link_.agreed();
+  if (a.size() < 2) return {Need::Nothing, 0};
+  return {static_cast<Need>(static_cast<int>(a[0])), static_cast<int>(a[1])};
 }
 
 std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need need) {

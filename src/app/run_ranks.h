@@ -3,6 +3,7 @@
 // agreements the run loop needs (an output due, a stop signal, a failure on any rank) so that every
 // rank takes the same path and none waits forever. Rank 0 alone reads and writes the output folder;
 // it sees the run through a gathered view (parallel/gathered_run.h).
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,7 +31,7 @@ class RunRanks {
   /// What this rank's solver holds.
   RankShare share() { return {&link_, partition_.owner, session_->rank()}; }
   const CavityPartition& partition() const { return partition_; }
-  /// What this rank sent in the step's collectives: the solver's link and the loop's agreements.
+  /// What this rank sent in the step's collectives: the solver's link and the balance checks.
   LinkTraffic traffic() const {
     return {link_.traffic().collectives + loop_.collectives, link_.traffic().bytes + loop_.bytes};
   }
@@ -55,8 +56,11 @@ class RunRanks {
   /// What the outputs `due` (schedule entry names) need: frames, results.h5 and restart files the
   /// whole state, history and energy only the history nodes' particles and the ledger.
   static Need need_of(const std::vector<std::string>& due);
-  /// Collective: rank 0's `need`, and the largest stop signal any rank has seen.
-  std::pair<Need, int> agree(Need need, int signal);
+  /// From now on the end of every step (RankLink::end_step) carries rank 0's `need()` for the
+  /// outputs due then and the largest `signal()` (a stop signal seen) of any rank: no collective
+  /// of its own. agreed() gives the last step's.
+  void agree_at_each_step(std::function<Need()> need, std::function<int()> signal);
+  std::pair<Need, int> agreed() const;
   /// Collective: the run on rank 0 (the ledger summed over ranks) with the particles `need` says;
   /// null on the others.
   std::unique_ptr<GatheredRun> gather(const ExplicitSolver& solver, Need need = Need::Everything);
@@ -84,7 +88,7 @@ class RunRanks {
   const Model* model_;
   CavityPartition partition_;
   int repartitions_ = 0;
-  LinkTraffic loop_;  // agree() and the balance checks
+  LinkTraffic loop_;  // the balance checks
   long long gathers_ = 0, gathered_bytes_ = 0;
   MpiLink link_;
 };

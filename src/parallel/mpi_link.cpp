@@ -10,20 +10,27 @@ namespace pdamp {
 
 #if PDAMP_HAVE_MPI
 
-double MpiLink::max_or_fail(double value, const std::string* failure) {
+std::vector<double> MpiLink::max_or_throw(std::vector<double> mine, const std::string* failure) {
   // The lowest failing rank as the largest code: size - rank.
-  double mine[2] = {value, failure ? static_cast<double>(ranks() - rank()) : 0.0}, all[2];
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  mine.insert(mine.begin(), failure ? static_cast<double>(ranks() - rank()) : 0.0);
+  std::vector<double> all(mine.size());
+  MPI_Allreduce(mine.data(), all.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   ++traffic_.collectives;
-  traffic_.bytes += sizeof mine;
-  if (all[1] == 0.0) return all[0];
-  const int failed = ranks() - static_cast<int>(all[1]);
+  traffic_.bytes += static_cast<long long>(mine.size() * sizeof(double));
+  if (all[0] == 0.0) return {all.begin() + 1, all.end()};
+  const int failed = ranks() - static_cast<int>(all[0]);
   std::string message = failure && rank() == failed ? *failure : std::string();
   long long length = static_cast<long long>(message.size());
   MPI_Bcast(&length, 1, MPI_LONG_LONG, failed, MPI_COMM_WORLD);
   message.resize(static_cast<size_t>(length));
   MPI_Bcast(message.data(), static_cast<int>(length), MPI_CHAR, failed, MPI_COMM_WORLD);
   throw RunError(message);
+}
+
+double MpiLink::max_or_fail(double value, const std::string* failure) { return max_or_throw({value}, failure)[0]; }
+
+void MpiLink::end_step(const std::string* failure) {
+  agreed_ = max_or_throw(agreement_ ? agreement_() : std::vector<double>{}, failure);
 }
 
 void MpiLink::share_cavity_forces(std::vector<Vec3>& force, const std::vector<int>& owner) {
@@ -61,6 +68,10 @@ std::vector<double> MpiLink::sum_in_rank_order(const std::vector<double>& values
 double MpiLink::max_or_fail(double value, const std::string* failure) {
   if (failure) throw RunError(*failure);
   return value;
+}
+void MpiLink::end_step(const std::string* failure) {
+  if (failure) throw RunError(*failure);
+  agreed_ = agreement_ ? agreement_() : std::vector<double>{};
 }
 void MpiLink::share_cavity_forces(std::vector<Vec3>&, const std::vector<int>&) {}
 std::vector<double> MpiLink::sum_in_rank_order(const std::vector<double>& values) { return values; }

@@ -354,7 +354,10 @@ void ExplicitSolver::check_failures() {
     failure = at_step(time_, steps_,
                       overlap_message(node(watch_.worst_i), partner, cavity, watch_.worst_overlap, kOverlapLimit));
   }
-  max_or_fail(0.0, failure.empty() ? nullptr : &failure);
+  if (share_.link)
+    share_.link->end_step(failure.empty() ? nullptr : &failure);
+  else if (!failure.empty())
+    throw RunError(failure);
 }
 
 void ExplicitSolver::check_energy_growth() {

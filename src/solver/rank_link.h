@@ -24,6 +24,9 @@ class RankLink {
   /// Collective: the largest `value` of any rank. When any rank passes a failure, every rank throws
   /// RunError with the message of the lowest rank that failed, so that all stop together.
   virtual double max_or_fail(double value, const std::string* failure) = 0;
+  /// Collective, once at the end of every step: as max_or_fail, and the place where the run loop's
+  /// own agreement (an output due, a stop signal) travels in the same message.
+  virtual void end_step(const std::string* failure) { max_or_fail(0.0, failure); }
   /// Collective: each cavity's force, from the rank that holds it (`owner`), on every rank.
   virtual void share_cavity_forces(std::vector<Vec3>& force, const std::vector<int>& owner) = 0;
   /// Collective: the element-wise sum of every rank's `values`, added in rank order (the same bits
