@@ -25,10 +25,13 @@ start=$SECONDS
 # OpenGL driver that VTK loads and unloads again: LSan cannot name a module gone by exit, so no
 # suppression can match it. They run with ASan and UBSan but without leak detection.
 rendering='frf of a stepped sweep|ring-down of a linear free decay|^plot: |^plot command: (columns|pdamp frf)|^render: (with no display|--every)'
-# Not the MPI cases (tests/mpi): Open MPI's own start-up under ASan is not what they check, and the
-# partition and state code they run is run by the unit tests here; the MPI calls are not.
-ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$rendering|^mpi: "
-ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -R "$rendering"
+# Open MPI leaks about 120 KB between MPI_Init and MPI_Finalize in its own modules (some unloaded
+# before exit, so no suppression can name them): every process started by mpirun runs with leak
+# detection off too, ASan and UBSan still on.
+no_leak_check="$rendering|^mpi: |^batch: under mpirun"
+ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$no_leak_check"
+ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 \
+  -R "$no_leak_check"
 echo "sanitizers: suite passed in $((SECONDS - start)) s"
 
 start=$SECONDS
