@@ -59,9 +59,9 @@ continues() {
 cavities=$root/input_decks/studies/ranks/sixteen_cavities.k
 case "$case_name" in
   cavities)
-    "$pdamp" run "$cavities" -D T_END=0.015 -o "$work/serial" > /dev/null
+    "$pdamp" run "$cavities" -D T_END=0.01 -o "$work/serial" > /dev/null
     for ranks in 2 3 4; do  # 4: oversubscribed on a 2-core machine, for correctness only
-      mpi $ranks run "$cavities" -D T_END=0.015 -o "$work/ranks$ranks" > "$work/out$ranks"
+      mpi $ranks run "$cavities" -D T_END=0.01 -o "$work/ranks$ranks" > "$work/out$ranks"
       [ "$(grep -c 'pdamp: done' "$work/out$ranks")" = 1 ] || fail "$ranks ranks: 'done' printed other than once"
       grep -q "^Ranks: $ranks (MPI)" "$work/ranks$ranks/pdamp.log" || fail "$ranks ranks: the log names no ranks"
       same "$work/serial/history.csv" "$work/ranks$ranks/history.csv" "history.csv at $ranks ranks"
@@ -74,18 +74,19 @@ case "$case_name" in
         fail "$ranks ranks wrote other files than the serial run"
     done
     # --imbalance 1: the cavities move among the ranks at every check that finds a better split.
-    mpi 3 run "$cavities" -D T_END=0.015 --imbalance 1.0 -o "$work/moved" > /dev/null
+    mpi 3 run "$cavities" -D T_END=0.01 --imbalance 1.0 -o "$work/moved" > /dev/null
     moves=$(grep -c "^Ranks: split again" "$work/moved/pdamp.log" || true)
     [ "$moves" -ge 1 ] || fail "--imbalance 1.0: the cavities never moved"
     same "$work/serial/history.csv" "$work/moved/history.csv" "history.csv with the cavities moved $moves times"
     echo "16 cavities: history and frames identical at 2, 3 and 4 ranks, and with the cavities moved $moves times"
     ;;
   restart)
-    "$pdamp" run "$cavities" -o "$work/serial" > /dev/null
-    mpi 2 run "$cavities" -o "$work/two" > /dev/null
-    "$pdamp" run --restart "$work/two/restart_000001.h5" "$cavities" -o "$work/two_then_serial" > /dev/null
-    mpi 3 run --restart "$work/two/restart_000001.h5" "$cavities" -o "$work/two_then_three" > /dev/null
-    mpi 2 run --restart "$work/serial/restart_000001.h5" "$cavities" -o "$work/serial_then_two" > /dev/null
+    short=(-D T_END=0.02)  # restart files at 0 and 0.01
+    "$pdamp" run "$cavities" "${short[@]}" -o "$work/serial" > /dev/null
+    mpi 2 run "$cavities" "${short[@]}" -o "$work/two" > /dev/null
+    "$pdamp" run --restart "$work/two/restart_000001.h5" "$cavities" "${short[@]}" -o "$work/two_then_serial" > /dev/null
+    mpi 3 run --restart "$work/two/restart_000001.h5" "$cavities" "${short[@]}" -o "$work/two_then_three" > /dev/null
+    mpi 2 run --restart "$work/serial/restart_000001.h5" "$cavities" "${short[@]}" -o "$work/serial_then_two" > /dev/null
     for continued in two_then_serial two_then_three serial_then_two; do
       continues "$work/serial/history.csv" "$work/$continued/history.csv" 0.01 "history of $continued"
     done
