@@ -2,10 +2,11 @@
 # Strong and weak scaling of one run over MPI ranks (docs/scaling.md), on the 16-cavity deck
 # (input_decks/studies/ranks/sixteen_cavities.k), one after another on this machine:
 #
-#   scripts/scaling.sh [MAX_RANKS]     (default 2; more than the cores oversubscribe them)
+#   scripts/scaling.sh [MAX_RANKS [T_END]]   (default 2 and 0.02; more ranks than cores oversubscribe)
 #
-# strong: N_PER spheres per cavity fixed (2 000 spheres in all), 1 .. MAX_RANKS ranks
-# weak:   the spheres per rank fixed (960): N_PER = 60 x ranks
+# strong: N_PER spheres per cavity fixed (1 600 spheres in all), 1 .. MAX_RANKS ranks
+# weak:   16 cavities of 100 spheres per rank (a deck of 16 x ranks cavities, written by awk)
+# many:   1 000 cavities of 4 spheres: the structure (1 001 nodes), stepped on every rank, dominates
 # Each run prints its wall time (pdamp's own, from the deck's start to its end), the step count,
 # particle-steps per second, and the link's collectives and bytes per step from pdamp.log; every
 # run's history.csv is compared with the 1-rank run's (identical, or the script says so).
@@ -14,13 +15,14 @@ cd "$(dirname "$0")/.."
 pdamp=$(pwd)/build/pdamp
 deck=$(pwd)/input_decks/studies/ranks/sixteen_cavities.k
 max=${1:-2}
+t_end=${2:-0.02}  # simulated seconds: the spheres fall for about 5 ms, then bounce and pile up
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 run() {  # run LABEL RANKS N_PER T_END
   local label=$1 ranks=$2 per=$3 t_end=$4 out=$work/$1_$2
   local cmd=("$pdamp" run "$deck" -D N_PER="$per" -D T_END="$t_end" -o "$out")
-  [ "$label" = many ] && cmd=("$pdamp" run "$deck" -o "$out")
+  [ "$label" != strong ] && cmd=("$pdamp" run "$deck" -o "$out")
   [ "$ranks" -gt 1 ] && cmd=(mpirun --allow-run-as-root --oversubscribe -np "$ranks" "${cmd[@]}")
   local line
   line=$("${cmd[@]}" | grep "pdamp: done")
@@ -29,11 +31,13 @@ run() {  # run LABEL RANKS N_PER T_END
   seconds=$(sed -E 's/.* in ([0-9.e+-]+) s;.*/\1/' <<< "$line")
   local comm=""
   comm=$(grep -o "[0-9.e+-]* collectives and [0-9.e+-]* bytes sent per step" "$out/pdamp.log" || echo "serial")
-  local same="history identical to 1 rank"
-  if [ -f "$work/${label}_1/history.csv" ] && [ "$label" = strong ]; then
-    cmp -s "$work/${label}_1/history.csv" "$out/history.csv" || same="HISTORY DIFFERS from 1 rank"
+  local same="-"
+  if [ "$label" = strong ] && [ "$ranks" -gt 1 ]; then
+    same="history identical to 1 rank's"
+    cmp -s "$work/${label}_1/history.csv" "$out/history.csv" || same="HISTORY DIFFERS from 1 rank's"
   fi
   local spheres=$((16 * per))
+  [ "$label" = weak ] && spheres=$((1600 * ranks))
   [ "$label" = many ] && spheres=4000
   awk -v l="$label" -v r="$ranks" -v n="$spheres" -v s="$steps" -v w="$seconds" -v c="$comm" -v m="$same" \
     'BEGIN { printf "%-6s ranks %d  spheres %5d  steps %7d  wall %8.2f s  %6.2f M particle-steps/s  %s; %s\n",
@@ -42,9 +46,9 @@ run() {  # run LABEL RANKS N_PER T_END
 
 # C cavities of 4 spheres on one frame (the per-cavity costs: walls, the structure, the shared
 # cavity forces): the 16-cavity deck's cards, one per cavity, written by awk.
-many_cavities() {  # many_cavities C > deck
-  awk -v C="$1" 'BEGIN {
-    print "*KEYWORD\n*TITLE\n" C " box dampers of 4 spheres on one frame (scripts/scaling.sh)"
+many_cavities() {  # many_cavities C K STEPS > deck: C cavities of K spheres
+  awk -v C="$1" -v K="$2" -v S="$3" 'BEGIN {
+    print "*KEYWORD\n*TITLE\n" C " box dampers of " K " spheres on one frame (scripts/scaling.sh)"
     print "*NODE\n1, 0.0, 0.0, 0.0"; for (k = 0; k < C; ++k) printf "%d, %.3f, %.3f, 0.0\n", k + 2, 0.03 * (k % 100), 0.03 * int(k / 100)
     print "*ELEMENT_MASS\n1, 1, 0.2"; for (k = 0; k < C; ++k) printf "%d, %d, 0.02\n", k + 2, k + 2
     print "*ELEMENT_SPRING_GROUND\n1, 1, 3, 4.0e4, 2.0\n*ELEMENT_SPRING"
@@ -54,15 +58,18 @@ many_cavities() {  # many_cavities C > deck
     print "*PART\nballs\n1, 0, 1\n*PART\nwalls\n2, 0, 2\n*CAVITY_BOX"
     for (k = 0; k < C; ++k) { x = 0.03 * (k % 100); y = 0.03 * int(k / 100)
       printf "%d, %d, 2, %.3f, %.3f, 0, %.3f, %.3f, 0.02\n", k + 1, k + 2, x, y, x + 0.01, y + 0.01 }
-    print "*PARTICLE_GENERATE"; for (k = 0; k < C; ++k) printf "1, %d, 4, 0.001, %d\n", k + 1, 11 + k
+    print "*PARTICLE_GENERATE"; for (k = 0; k < C; ++k) printf "1, %d, %d, 0.001, %d\n", k + 1, K, 11 + k
     print "*CONTACT_PARTICLE\n0.3, 0.3, 3, 0.0, 2, 0.3\n*LOAD_BODY_GRAVITY\n0, 0, -100.0"
-    print "*LOAD_NODE_SINE\n1, 3, 2.0, 60.0\n*CONTROL_TERMINATION\n1.0, 20000\n*DATABASE_GLSTAT\n1.0e-3\n*END" }'
+    print "*LOAD_NODE_SINE\n1, 3, 2.0, 60.0\n*CONTROL_TERMINATION\n1.0, " S "\n*DATABASE_GLSTAT\n1.0e-3\n*END" }'
 }
 
 echo "scaling: $(date -u +%F) $(nproc) cores, $(git rev-parse --short HEAD)"
-for ranks in $(seq 1 "$max"); do run strong "$ranks" 125 0.004; done
-for ranks in $(seq 1 "$max"); do run weak "$ranks" $((60 * ranks)) 0.004; done
-many_cavities 1000 > "$work/many.k"
+for ranks in $(seq 1 "$max"); do run strong "$ranks" 100 "$t_end"; done
+for ranks in $(seq 1 "$max"); do
+  many_cavities $((16 * ranks)) 100 100000 > "$work/weak_$ranks.k"
+  deck=$work/weak_$ranks.k run weak "$ranks" 0 0
+done
+many_cavities 1000 4 20000 > "$work/many.k"
 for ranks in $(seq 1 "$max"); do
   deck=$work/many.k run many "$ranks" 0 0
 done
