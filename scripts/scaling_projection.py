@@ -4,6 +4,7 @@
 # structure cost c_n (seconds) and an assumed network (alpha, beta below).
 #   scripts/scaling_projection.py C_P C_N      e.g. 3.3e-8 3.1e-8
 # measured here: seconds per particle-step on one core, seconds per structural-node-step
+import math, sys
 c_p = float(sys.argv[1]); c_n = float(sys.argv[2])
 alpha = 1.5e-6   # s, small-message MPI latency on a typical InfiniBand cluster
 beta = 12e9      # B/s, link bandwidth (HDR 100 Gb/s)
