@@ -23,7 +23,8 @@ run() {  # run LABEL RANKS N_PER T_END
   local label=$1 ranks=$2 per=$3 t_end=$4 out=$work/$1_$2
   local cmd=("$pdamp" run "$deck" -D N_PER="$per" -D T_END="$t_end" -o "$out")
   [ "$label" != strong ] && cmd=("$pdamp" run "$deck" -o "$out")
-  [ "$ranks" -gt 1 ] && cmd=(mpirun --allow-run-as-root --oversubscribe -np "$ranks" "${cmd[@]}")
+  [ "$ranks" -gt 1 ] && cmd=(env OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --allow-run-as-root
+    --oversubscribe -np "$ranks" "${cmd[@]}")
   local line
   line=$("${cmd[@]}" | grep "pdamp: done")
   local steps seconds

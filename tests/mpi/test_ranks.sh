@@ -23,7 +23,8 @@ mpi() {
   local ranks=$1
   shift
   # Ranks that wait yield the core: on a busy machine, busy-polling ranks starve the one that works.
-  timeout 600 mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np "$ranks" "$pdamp" "$@"
+  # No single-copy transfers between processes (CMA): a container may forbid them (ptrace rules).
+  OMPI_MCA_btl_vader_single_copy_mechanism=none timeout 600 mpirun --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1 -np "$ranks" "$pdamp" "$@"
 }
 fail() {
   echo "FAILED: $*" >&2
