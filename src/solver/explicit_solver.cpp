@@ -120,9 +120,12 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
   timer_.reset();
   // Contacts present at the start (a settled bed) hold elastic energy that no step has put there:
   // count it as absorbed already, so that the dissipation starts at zero.
+  // Over ranks the ledger is the sum of every rank's work: rank 0 alone carries the whole start.
   const EnergyLedger start = energy();
-  work_.pp_normal = -start.e_pp_normal, work_.pp_tangential = -start.e_pp_friction;
-  work_.pw_normal = -start.e_pw_normal, work_.pw_tangential = -start.e_pw_friction;
+  if (share_.rank == 0) {
+    work_.pp_normal = -start.e_pp_normal, work_.pp_tangential = -start.e_pp_friction;
+    work_.pw_normal = -start.e_pw_normal, work_.pw_tangential = -start.e_pw_friction;
+  }
   initial_stored_ = energy().stored();
 }
 

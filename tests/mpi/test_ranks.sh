@@ -10,7 +10,8 @@
 # restart        a restart file written under 2 ranks continued serially and under 3 ranks, one
 #                written serially continued under 2: each continuation's history is the
 #                uninterrupted serial run's, byte for byte
-# single_cavity  the 2 000-sphere bed and the 64-sphere damper (one cavity each) at 2 ranks
+# single_cavity  the 2 000-sphere bed, the 64-sphere damper and a settled bed of 64 (contacts at
+#                t = 0), one cavity each, at 2 ranks
 # failure        a particle that escapes on one rank, and a bad deck: every rank stops, the
 #                message is printed once, exit status 1 and 2
 set -euo pipefail
@@ -104,6 +105,11 @@ case "$case_name" in
     mpi 2 run "$damper" -D NSTEP=2 -D DWELL=0.003 -o "$work/d2" > /dev/null
     same "$work/d1/history.csv" "$work/d2/history.csv" "64-sphere damper history"
     energies_agree "$work/d1/energy.csv" "$work/d2/energy.csv"
+    # A bed that starts settled: its contacts hold energy at t = 0, which the ledger books once.
+    bed=$root/input_decks/bench/w1b_settled_N64.k
+    "$pdamp" run "$bed" -D NSTEPS=4000 -o "$work/settled1" > /dev/null
+    mpi 2 run "$bed" -D NSTEPS=4000 -o "$work/settled2" > /dev/null
+    energies_agree "$work/settled1/energy.csv" "$work/settled2/energy.csv"
     echo "one-cavity decks identical at 2 ranks"
     ;;
   failure)
