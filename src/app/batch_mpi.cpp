@@ -1,14 +1,9 @@
 #include "app/batch_mpi.h"
 
-#include "core/error.h"
-
 namespace pdamp {
 
 BatchRanks::BatchRanks() {
-  if (!built_with_mpi() && announced_ranks() > 1)
-    throw InputError(
-        "batch: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun "
-        "every process would run every row; run it without mpirun (and -j N for threads)");
+  refuse_mpirun_without_mpi("batch", "every process would run every row; run it without mpirun (and -j N for threads)");
 }
 
 std::vector<std::string> BatchRanks::gather(const std::string& mine) const {

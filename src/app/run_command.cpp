@@ -45,10 +45,9 @@ int run_command(const CommandLine& cl) {
                        "rank's work over the mean)");
     request.imbalance_limit = *limit;
   }
-  if (!built_with_mpi() && announced_ranks() > 1)
-    throw InputError(
-        "run: this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun every process "
-        "would run the whole model into the same folder; run it without mpirun (and --threads N)");
+  refuse_mpirun_without_mpi("run",
+                            "every process would run the whole model into the same folder; run it without mpirun "
+                            "(and --threads N)");
   // Under mpirun with several ranks, one run over all of them (app/run_ranks.h).
   const MpiSession session;
   if (session.size() > 1) request.ranks = &session;

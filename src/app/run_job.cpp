@@ -160,8 +160,8 @@ void log_ranks(RunLog& log, const RunRanks& ranks) {
   std::string weights;
   for (double w : p.rank_weight) weights += (weights.empty() ? "" : ", ") + format_significant(w);
   log.line("Ranks: " + std::to_string(ranks.size()) + " (MPI), whole cavities per rank by " + p.method +
-           "; work per rank (particles + list entries) " + weights + ", imbalance " +
-           format_significant(p.imbalance()) + ", structural links cut " + std::to_string(p.cut_links) +
+           "; work per rank (particles) " + weights + ", imbalance " + format_significant(p.imbalance()) +
+           ", structural links cut " + std::to_string(p.cut_links) +
            "; the structure is stepped on every rank; the trajectories are the serial run's bits");
 }
 
@@ -171,7 +171,7 @@ void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
   log.line("Communication (rank 0; the solver's link, which carries the loop's agreement, and the balance checks): " +
            format_significant(static_cast<double>(t.collectives) * per_step) + " collectives and " +
-           format_significant(static_cast<double>(t.bytes) * per_step) + " bytes sent per step; outputs: " +
+           format_significant(static_cast<double>(t.bytes) * per_step) + " bytes sent per step; outputs and moves: " +
            std::to_string(ranks.gathers()) + " gathers on rank 0 (the history nodes or the whole state), " +
            format_significant(static_cast<double>(ranks.gathered_bytes())) + " bytes received; cavities split again " +
            std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +

@@ -31,40 +31,38 @@ std::pair<RunRanks::Need, int> RunRanks::agreed() const {
   return {static_cast<Need>(static_cast<int>(a[0])), static_cast<int>(a[1])};
 }
 
-std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need need) {
-  const EnergyLedger energy = solver.energy();  // collective
-  const bool everything = need == Need::Everything;
-  SolverState mine;
-  if (everything) {
-    mine = solver.save_state();
-  } else {  // the history nodes' particles alone, whatever order: history.csv finds them by node id
-    std::vector<unsigned char> bytes;
-    size_t at = 0;
-    for (const HistoryNode& h : model_->outputs.history_nodes)
-      if (const int k = solver.particle_index(h.node); k >= 0) {
-        bytes.clear();
-        pack_entry(solver.particles(), static_cast<size_t>(k), bytes);
-        at = 0;
-        unpack_entry(mine.particles, bytes, at);
-      }
-  }
-  const auto parts = session_->gather(state_bytes(mine));
+SolverState RunRanks::whole_state_on_root(const ExplicitSolver& solver) {
+  const auto parts = session_->gather(state_bytes(solver.save_state()));
   ++gathers_;
-  if (!root()) return nullptr;
+  if (!root()) return {};
   std::vector<SolverState> states;
   for (const auto& bytes : parts) {
     gathered_bytes_ += static_cast<long long>(bytes.size());
     states.push_back(state_from_bytes(bytes));
   }
-  if (everything) return std::make_unique<GatheredRun>(solver, whole_state(states), energy, true);
+  return whole_state(states);
+}
+
+std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need need) {
+  const EnergyLedger energy = solver.energy();  // collective
+  if (need == Need::Everything) {
+    SolverState whole = whole_state_on_root(solver);
+    return root() ? std::make_unique<GatheredRun>(solver, std::move(whole), energy, true) : nullptr;
+  }
+  // The history nodes' particles alone, whatever order: history.csv finds them by node id.
+  SolverState mine;
+  for (const HistoryNode& h : model_->outputs.history_nodes)
+    if (const int k = solver.particle_index(h.node); k >= 0)
+      append_entry(solver.particles(), static_cast<size_t>(k), mine.particles);
+  const auto parts = session_->gather(state_bytes(mine));
+  ++gathers_;
+  if (!root()) return nullptr;
   SolverState few;
-  for (const SolverState& s : states)
-    for (size_t k = 0; k < s.particles.size(); ++k) {
-      std::vector<unsigned char> bytes;
-      pack_entry(s.particles, k, bytes);
-      size_t at = 0;
-      unpack_entry(few.particles, bytes, at);
-    }
+  for (const auto& bytes : parts) {
+    gathered_bytes_ += static_cast<long long>(bytes.size());
+    const SolverState s = state_from_bytes(bytes);
+    for (size_t k = 0; k < s.particles.size(); ++k) append_entry(s.particles, k, few.particles);
+  }
   return std::make_unique<GatheredRun>(solver, std::move(few), energy, false);
 }
 
@@ -87,13 +85,8 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   if (next.imbalance() > 0.95 * now.imbalance()) return "";
 
   // The whole state through rank 0, then each rank takes its new part.
-  const auto parts = session_->gather(state_bytes(solver.save_state()));
   std::vector<unsigned char> whole;
-  if (root()) {
-    std::vector<SolverState> states;
-    for (const auto& bytes : parts) states.push_back(state_from_bytes(bytes));
-    whole = state_bytes(whole_state(states));
-  }
+  if (SolverState on_root = whole_state_on_root(solver); root()) whole = state_bytes(on_root);
   const SolverState state = state_from_bytes(session_->broadcast(std::move(whole)));
   partition_ = next;
   solver.take_cavities(share(), part_of_state(state, partition_.owner, rank()));

@@ -73,6 +73,8 @@ class RunRanks {
   int repartitions() const { return repartitions_; }
 
  private:
+  /// Collective: the whole state put together on rank 0 from every rank's; empty on the others.
+  SolverState whole_state_on_root(const ExplicitSolver& solver);
   /// Runs `action` on rank 0: the message of the Error it threw, else "".
   template <class Error, class Action>
   std::string failure_on_root(Action&& action) {

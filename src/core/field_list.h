@@ -108,4 +108,14 @@ void unpack_entry(State& s, const std::vector<unsigned char>& bytes, size_t& at)
   });
 }
 
+/// Appends entry k of every per-entry field of `from` to `to` (through pack_entry and unpack_entry).
+template <class State>
+void append_entry(const State& from, size_t k, State& to) {
+  thread_local std::vector<unsigned char> bytes;
+  bytes.clear();
+  pack_entry(from, k, bytes);
+  size_t at = 0;
+  unpack_entry(to, bytes, at);
+}
+
 }  // namespace pdamp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "core/error.h"
+
 #if PDAMP_HAVE_MPI
 #include <mpi.h>
 #endif
@@ -26,6 +28,12 @@ int announced_rank() {
 }
 
 bool started_by_mpirun() { return announced_ranks() > 0; }
+
+void refuse_mpirun_without_mpi(const std::string& command, const std::string& what) {
+  if (!built_with_mpi() && announced_ranks() > 1)
+    throw InputError(command + ": this pdamp was built without MPI (PDAMP_MPI=OFF or no MPI found), so under mpirun " +
+                     what);
+}
 
 std::vector<unsigned char> text_bytes(const std::string& text) { return {text.begin(), text.end()}; }
 std::string bytes_text(const std::vector<unsigned char>& bytes) { return {bytes.begin(), bytes.end()}; }

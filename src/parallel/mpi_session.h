@@ -18,6 +18,9 @@ int announced_ranks();
 int announced_rank();
 /// Whether this pdamp was built with MPI.
 bool built_with_mpi();
+/// Throws InputError when started by mpirun with several processes in a build without MPI: every
+/// process would then do all of `command`'s work (`what`: what that would mean, for the message).
+void refuse_mpirun_without_mpi(const std::string& command, const std::string& what);
 
 class MpiSession {
  public:

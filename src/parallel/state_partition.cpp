@@ -116,15 +116,8 @@ SolverState whole_state(const std::vector<SolverState>& parts) {
         global[r][k] = static_cast<int>(source.size());
         source.emplace_back(r, k);
       }
-  ParticleState& p = s.particles;
-  p.resize(0);
-  std::vector<unsigned char> bytes;
-  for (const auto& [r, k] : source) {
-    bytes.clear();
-    pack_entry(parts[r].particles, k, bytes);
-    size_t at = 0;
-    unpack_entry(p, bytes, at);
-  }
+  s.particles.resize(0);
+  for (const auto& [r, k] : source) append_entry(parts[r].particles, k, s.particles);
   // The entries in a serial build's order (neighbour_lists.cpp): pairs by (i, j), walls by (i, wall).
   struct Pair {
     PairEntry e;

@@ -105,7 +105,6 @@ class ExplicitSolver final : public RunView {
   /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
   std::vector<long long> entries_per_cavity() const;
   int particle_index(int node_id) const override;
-  const RankShare& share() const { return share_; }
   const Vec3& initial_position(int node_id) const override { return x0_.at(node_id); }
 
  private:
