@@ -77,8 +77,10 @@ std::unique_ptr<RestartData> restore_restart(const RunRequest& request, const Mo
   }
   try {
     // The file holds the whole run (any rank count wrote it): each rank takes its cavities' part.
-    solver.restore_state(ranks ? part_of_state(restart->solver, ranks->partition().owner, ranks->rank())
-                               : restart->solver);
+    if (ranks)
+      ranks->take_part(solver, restart->solver);
+    else
+      solver.restore_state(restart->solver);
   } catch (const RunError& e) {  // a file that does not fit this model is bad input: nothing is written
     throw InputError("--restart " + request.restart + ": " + e.what());
   }
@@ -159,7 +161,7 @@ void log_ranks(RunLog& log, const RunRanks& ranks) {
   const CavityPartition& p = ranks.partition();
   std::string weights;
   for (double w : p.rank_weight) weights += (weights.empty() ? "" : ", ") + format_significant(w);
-  log.line("Ranks: " + std::to_string(ranks.size()) + " (MPI), whole cavities per rank by " + p.method +
+  log.line("Ranks: " + std::to_string(ranks.size()) + " (MPI), cavities placed by " + p.method +
            "; work per rank (particles) " + weights + ", imbalance " + format_significant(p.imbalance()) +
            ", structural links cut " + std::to_string(p.cut_links) +
            "; the structure is stepped on every rank; the trajectories are the serial run's bits");

@@ -66,6 +66,13 @@ std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need
   return std::make_unique<GatheredRun>(solver, std::move(few), energy, false);
 }
 
+void RunRanks::take_part(ExplicitSolver& solver, const SolverState& whole) {
+  SlabPlacement placement;
+  SolverState part = part_of_state(whole, partition_.owner, rank(), size(), &placement);
+  if (!share().splits_any()) placement = {};
+  solver.take_cavities(share(), part, placement);
+}
+
 std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   // Each cavity's entries are counted by its rank alone (zero elsewhere): the sum over ranks is
   // every rank's same list, so every rank takes the same decision.
@@ -79,7 +86,13 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   const std::vector<double> weight = cavity_weights(*model_, entries);
   CavityPartition now = partition_;
   now.rank_weight.assign(now.rank_weight.size(), 0.0);
-  for (size_t c = 0; c < weight.size(); ++c) now.rank_weight[static_cast<size_t>(now.owner[c])] += weight[c];
+  for (size_t c = 0; c < weight.size(); ++c) {
+    if (now.owner[c] != kSplitCavity) {
+      now.rank_weight[static_cast<size_t>(now.owner[c])] += weight[c];
+      continue;
+    }
+    for (double& w : now.rank_weight) w += weight[c] / size();  // its slabs are balanced at each build
+  }
   if (now.imbalance() <= limit) return "";
   CavityPartition next = partition_cavities(*model_, size(), weight);
   if (next.imbalance() > 0.95 * now.imbalance()) return "";
@@ -89,7 +102,7 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   if (SolverState on_root = whole_state_on_root(solver); root()) whole = state_bytes(on_root);
   const SolverState state = state_from_bytes(session_->broadcast(std::move(whole)));
   partition_ = next;
-  solver.take_cavities(share(), part_of_state(state, partition_.owner, rank()));
+  take_part(solver, state);
   ++repartitions_;
   return "Ranks: split again at t = " + format_real(solver.time()) + " (step " + std::to_string(solver.steps()) +
          "): imbalance " + format_significant(now.imbalance()) + " > " + format_significant(limit) + " -> " +

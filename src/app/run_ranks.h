@@ -70,6 +70,9 @@ class RunRanks {
   /// least 5 % better, the cavities move to their new ranks (the whole state through rank 0).
   /// Returns a line for the log when they moved, else "". The trajectories stay the serial bits.
   std::string rebalance(ExplicitSolver& solver, double limit);
+  /// This rank's part of a whole state (a restart file's, or a new split's) into `solver`.
+  /// Throws RunError when it does not fit the model.
+  void take_part(ExplicitSolver& solver, const SolverState& whole);
   int repartitions() const { return repartitions_; }
 
  private:

@@ -7,6 +7,7 @@
 // History slot layout (HistorySlot): the normal and tangential force on i at the last step, the
 // elastic energy each law holds, then the laws' own history (kHistory doubles each).
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,13 @@ struct ContactWatch {
   int escaped_wall = -1;
 };
 
+/// One touching wall contact's force on its particle, and the cavity that takes it back: the
+/// cavities' reactions summed in the serial run's order when a cavity is split over ranks.
+struct WallReaction {
+  int cavity = 0;
+  Vec3 force = Vec3::Zero();
+};
+
 /// What the force pass needs besides the particles.
 struct ContactContext {
   const std::vector<MaterialPair>* pp_table = nullptr;  ///< [mat_i * n + mat_j]
@@ -60,7 +68,14 @@ struct ContactContext {
   std::vector<Vec3>* cavity_force = nullptr;           ///< out: the particles' force on each cavity
   double overlap_limit = 0.05;  ///< overlaps beyond this fraction of the smaller radius are reported
   bool has_facets = false;      ///< some wall is a triangle (facet duplicates must be resolved)
+  /// 1 for a particle another rank owns (solver/cavity_slabs.h), null when there is none: a pair
+  /// whose i is one is computed here for the force on j, and its work is booked by i's owner.
+  const std::uint8_t* ghost = nullptr;
+  std::vector<WallReaction>* reaction_log = nullptr;  ///< out, when not null: the wall forces in list order
 };
+
+/// Whether a contact of particle i books its work on this rank.
+inline bool books_work(const ContactContext& ctx, int i) { return !ctx.ghost || !ctx.ghost[i]; }
 
 /// What one contact does to its particles in a step: the force on i (j takes -force), the torques,
 /// and the work it absorbed; the pass applies it.
@@ -189,12 +204,16 @@ struct ForceKernel {
       Vec3 d;
       double dist2, rsum;
       if (!pair_touches(p, e, d, dist2, rsum)) {
-        if (e.slot >= 0)
-          close(pair_opened(p, e, d, store.slot(e.slot), ctx), e.slot, store, block.normal, block.tangential);
+        if (e.slot >= 0) {
+          ContactOutcome o = pair_opened(p, e, d, store.slot(e.slot), ctx);
+          if (!books_work(ctx, e.i)) o.work_normal = o.work_tangential = 0.0;
+          close(o, e.slot, store, block.normal, block.tangential);
+        }
         continue;
       }
       if (e.slot < 0) e.slot = store.allocate();
-      const ContactOutcome o = pair_contact(p, e, d, dist2, rsum, store.slot(e.slot), ctx, watch);
+      ContactOutcome o = pair_contact(p, e, d, dist2, rsum, store.slot(e.slot), ctx, watch);
+      if (!books_work(ctx, e.i)) o.work_normal = o.work_tangential = 0.0;
       const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
       p.force[i] += o.force;
       p.force[j] -= o.force;
@@ -274,7 +293,9 @@ struct ForceKernel {
     const size_t i = static_cast<size_t>(e.i);
     p.force[i] += o.force;
     p.torque[i] += o.torque_i;
-    (*ctx.cavity_force)[static_cast<size_t>((*ctx.walls)[static_cast<size_t>(e.wall)].cavity)] -= o.force;
+    const int cavity = (*ctx.walls)[static_cast<size_t>(e.wall)].cavity;
+    (*ctx.cavity_force)[static_cast<size_t>(cavity)] -= o.force;
+    if (ctx.reaction_log) ctx.reaction_log->push_back({cavity, o.force});
     block.normal -= o.work_normal;
     block.tangential -= o.work_tangential;
   }

@@ -4,56 +4,9 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "contact/cell_grid.h"
+
 namespace pdamp {
-namespace {
-
-// A dense grid over the particles' bounding box; cells hold particle indices in index order.
-struct CellGrid {
-  Vec3 origin = Vec3::Zero();
-  double cell = 1.0;
-  long long nx = 1, ny = 1, nz = 1;
-  std::vector<int> start;  // CSR: particles of cell c are index[start[c] .. start[c+1])
-  std::vector<int> index;
-
-  long long coord(double v, double o, long long n) const {
-    return std::clamp(static_cast<long long>(std::floor((v - o) / cell)), 0LL, n - 1);
-  }
-  long long cell_of(const Vec3& x) const {
-    return coord(x.x(), origin.x(), nx) + nx * (coord(x.y(), origin.y(), ny) + ny * coord(x.z(), origin.z(), nz));
-  }
-
-  void build(const std::vector<Vec3>& x, double cell_size) {
-    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-    for (const Vec3& p : x) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    origin = lo;
-    cell = cell_size;
-    // Bound the cell count so a few scattered particles cannot ask for a huge grid.
-    const double max_cells_per_axis = std::cbrt(8.0 * static_cast<double>(x.size())) + 1.0;
-    for (int d = 0; d < 3; ++d) {
-      const double extent = hi[d] - lo[d];
-      if (extent / cell > max_cells_per_axis * 4) cell = extent / (max_cells_per_axis * 4);
-    }
-    nx = std::max(1LL, static_cast<long long>((hi.x() - lo.x()) / cell) + 1);
-    ny = std::max(1LL, static_cast<long long>((hi.y() - lo.y()) / cell) + 1);
-    nz = std::max(1LL, static_cast<long long>((hi.z() - lo.z()) / cell) + 1);
-    start.assign(static_cast<size_t>(nx * ny * nz) + 1, 0);
-    std::vector<long long> cells(x.size());
-    for (size_t k = 0; k < x.size(); ++k) {
-      cells[k] = cell_of(x[k]);
-      ++start[static_cast<size_t>(cells[k]) + 1];
-    }
-    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    index.resize(x.size());
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (size_t k = 0; k < x.size(); ++k)
-      index[static_cast<size_t>(fill[static_cast<size_t>(cells[k])]++)] = static_cast<int>(k);
-  }
-};
-
-}  // namespace
 
 std::uint64_t NeighbourLists::pair_key(int node_a, int node_b) {
   const auto lo = static_cast<std::uint64_t>(std::min(node_a, node_b));
@@ -66,7 +19,9 @@ std::uint64_t NeighbourLists::wall_key(int node, int wall) {
 }
 
 void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& wall_primitives,
-                           const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store) {
+                           const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store,
+                           const std::vector<std::uint8_t>* ghost) {
+  auto is_ghost = [ghost](size_t k) { return ghost && (*ghost)[k] != 0; };
   // Remember where every active contact's history is, by node ids.
   std::unordered_map<std::uint64_t, int> carried;
   for (const PairEntry& e : pairs)
@@ -101,6 +56,7 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
           for (int q = grid.start[c]; q < grid.start[c + 1]; ++q) {
             const int j = grid.index[static_cast<size_t>(q)];
             if (static_cast<size_t>(j) <= k || p.cavity[static_cast<size_t>(j)] != p.cavity[k]) continue;
+            if (is_ghost(k) && is_ghost(static_cast<size_t>(j))) continue;  // both sides another rank's
             const double reach = p.radius[k] + p.radius[static_cast<size_t>(j)] + skin;
             if ((p.x[static_cast<size_t>(j)] - xi).squaredNorm() < reach * reach) {
               // The side with the smaller node id is always i: the history holds vectors of i
@@ -130,6 +86,7 @@ void NeighbourLists::build(ParticleState& p, const std::vector<WallPrimitive>& w
   for (size_t k = 0; k < n; ++k)
     if (static_cast<size_t>(p.cavity[k]) >= walls_of.size()) walls_of.resize(static_cast<size_t>(p.cavity[k]) + 1);
   for (size_t k = 0; k < n; ++k) {
+    if (is_ghost(k)) continue;  // its owner lists its walls
     for (size_t w : walls_of[static_cast<size_t>(p.cavity[k])]) {
       const WallPrimitive& wall = wall_primitives[w];
       const WallContact c = wall_contact(wall, p.x[k] - cavity_offset[static_cast<size_t>(wall.cavity)], p.radius[k]);
@@ -169,7 +126,7 @@ bool NeighbourLists::needs_rebuild(const std::vector<Vec3>& cavity_offset, doubl
   return particle_move + wall_move > skin;
 }
 
-std::vector<size_t> spatial_order(const ParticleState& p, double cell) {
+std::vector<size_t> spatial_order(const ParticleState& p, double cell, const std::vector<long long>* key) {
   // Cavity by cavity, each on a grid of its own: a cavity's particles then come in the same
   // relative order whichever other cavities are present (solver/rank_link.h).
   std::vector<std::vector<size_t>> by_cavity;
@@ -183,6 +140,12 @@ std::vector<size_t> spatial_order(const ParticleState& p, double cell) {
   std::vector<Vec3> x;
   for (const std::vector<size_t>& members : by_cavity) {
     if (members.empty()) continue;
+    if (key && (*key)[members[0]] >= 0) {  // a piece of a split cavity: its place in the whole
+      std::vector<size_t> sorted = members;
+      std::sort(sorted.begin(), sorted.end(), [key](size_t a, size_t b) { return (*key)[a] < (*key)[b]; });
+      order.insert(order.end(), sorted.begin(), sorted.end());
+      continue;
+    }
     x.clear();
     for (size_t k : members) x.push_back(p.x[k]);
     CellGrid grid;

@@ -49,9 +49,12 @@ class NeighbourLists {
 
   /// Rebuilds both lists for particles whose positions are `p.x` and walls offset by the cavities'
   /// current translations `cavity_offset`; history slots follow their contacts, the rest are freed.
-  /// Records p.x as x_at_build and the offsets as the walls' build positions.
+  /// Records p.x as x_at_build and the offsets as the walls' build positions. `ghost` (null: none)
+  /// marks particles another rank owns (solver/cavity_slabs.h): they meet only this rank's particles,
+  /// and their walls are listed by their owner.
   void build(ParticleState& p, const std::vector<WallPrimitive>& wall_primitives,
-             const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store);
+             const std::vector<Vec3>& cavity_offset, double skin, ContactStore& store,
+             const std::vector<std::uint8_t>* ghost = nullptr);
 
   /// Whether something moved far enough since the build that a contact could be missed;
   /// `particle_move` is the largest particle displacement since the build.
@@ -76,7 +79,9 @@ class NeighbourLists {
 };
 
 /// A spatial order of the particles, cavity after cavity (by index), each cavity's by grid cell
-/// (cell size `cell`): sorting the particle arrays this way keeps neighbours close in memory.
-std::vector<size_t> spatial_order(const ParticleState& p, double cell);
+/// (cell size `cell`): sorting the particle arrays this way keeps neighbours close in memory. A
+/// cavity whose particles have a `key` (>= 0; null: none has) is a piece of a cavity split over
+/// ranks, already filed by the whole cavity's grid: its particles are put in key order.
+std::vector<size_t> spatial_order(const ParticleState& p, double cell, const std::vector<long long>* key = nullptr);
 
 }  // namespace pdamp

@@ -91,13 +91,16 @@ struct ThreadedKernel {
       if (!Kernel::pair_touches(p, e, d, dist2, rsum)) {
         if (e.slot < 0) continue;
         const ContactOutcome o = Kernel::pair_opened(p, e, d, store.slot(e.slot), ctx);
-        block.normal -= o.work_normal;
-        block.tangential -= o.work_tangential;
+        if (books_work(ctx, e.i)) {
+          block.normal -= o.work_normal;
+          block.tangential -= o.work_tangential;
+        }
         log.pair_events.events.push_back(static_cast<std::uint32_t>(2 * q));
         continue;
       }
       double* h = history_for(e.slot, q, store, log.pair_events);
-      const ContactOutcome o = Kernel::pair_contact(p, e, d, dist2, rsum, h, ctx, log.pair_watch);
+      ContactOutcome o = Kernel::pair_contact(p, e, d, dist2, rsum, h, ctx, log.pair_watch);
+      if (!books_work(ctx, e.i)) o.work_normal = o.work_tangential = 0.0;
       const size_t i = static_cast<size_t>(e.i), j = static_cast<size_t>(e.j);
       const bool direct_i = planned && b.direct[i], direct_j = planned && b.direct[j];
       if (direct_i) {
@@ -194,9 +197,11 @@ struct ThreadedKernel {
     for (const BlockWork& w : b.pair_work) w.add_to(work.pp_normal, work.pp_tangential);
     for (const BlockWork& w : b.wall_work) w.add_to(work.pw_normal, work.pw_tangential);
     for (size_t q = 0; q < lists.walls.size(); ++q)
-      if (lists.walls[q].slot >= 0)
-        (*ctx.cavity_force)[static_cast<size_t>((*ctx.walls)[static_cast<size_t>(lists.walls[q].wall)].cavity)] -=
-            b.wall_push[q].force;
+      if (lists.walls[q].slot >= 0) {
+        const int cavity = (*ctx.walls)[static_cast<size_t>(lists.walls[q].wall)].cavity;
+        (*ctx.cavity_force)[static_cast<size_t>(cavity)] -= b.wall_push[q].force;
+        if (ctx.reaction_log) ctx.reaction_log->push_back({cavity, b.wall_push[q].force});
+      }
   }
 
   /// Branch-free: whether an entry touches is data, and a mispredicted branch per reference would

@@ -83,13 +83,32 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
   CavityPartition p;
   p.owner.assign(static_cast<size_t>(n), 0);
   p.rank_weight.assign(static_cast<size_t>(std::max(ranks, 1)), 0.0);
-  const PartitionGraph g = partition_graph(model, weight);
+  // A cavity heavier than kSplitShares of one rank's fair share cannot be balanced whole: it is
+  // split in space over every rank (solver/cavity_slabs.h). The others are placed whole.
+  const double total = std::accumulate(weight.begin(), weight.end(), 0.0);
+  std::vector<int> whole;
+  std::string split_ids;
+  for (int c = 0; c < n; ++c) {
+    if (ranks > 1 && weight[static_cast<size_t>(c)] > kSplitShares * total / ranks) {
+      p.owner[static_cast<size_t>(c)] = kSplitCavity;
+      split_ids += (split_ids.empty() ? "" : ", ") + std::to_string(model.cavities[static_cast<size_t>(c)].id);
+    } else {
+      whole.push_back(c);
+    }
+  }
+  std::vector<double> graph_weight = weight;
+  for (int c = 0; c < n; ++c)
+    if (p.owner[static_cast<size_t>(c)] == kSplitCavity) graph_weight[static_cast<size_t>(c)] = 1.0;
+  const PartitionGraph g = partition_graph(model, graph_weight);
   std::vector<int> part(g.adjacent.size(), 0);
+  const int whole_count = static_cast<int>(whole.size());
   if (ranks <= 1) {
     p.method = "one rank";
-  } else if (n <= ranks) {
-    for (int c = 0; c < n; ++c) part[static_cast<size_t>(c)] = c;
-    p.method = "one cavity per rank (" + std::to_string(n) + " cavities, " + std::to_string(ranks) + " ranks)";
+  } else if (whole_count <= ranks) {
+    for (int q = 0; q < whole_count; ++q) part[static_cast<size_t>(whole[static_cast<size_t>(q)])] = q;
+    p.method = whole_count == 0 ? std::string("no whole cavity")
+                                : "one cavity per rank (" + std::to_string(whole_count) + " cavities, " +
+                                      std::to_string(ranks) + " ranks)";
   } else {
     std::vector<idx_t> xadj{0}, adjncy, adjwgt, vwgt;
     for (size_t v = 0; v < g.adjacent.size(); ++v) {
@@ -113,17 +132,28 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
       throw RunError("METIS could not split " + std::to_string(n) + " cavities among " + std::to_string(ranks) +
                      " ranks (status " + std::to_string(status) + ")");
     for (size_t v = 0; v < part.size(); ++v) part[v] = static_cast<int>(metis_part[v]);
-    p.method = "METIS k-way on the graph of " + std::to_string(n) + " cavities, " +
+    p.method = "METIS k-way on the graph of " + std::to_string(whole_count) + " cavities, " +
                std::to_string(g.adjacent.size() - g.cavities) + " structural nodes and " + std::to_string(g.edges) +
                " links (springs, cavity to master node)";
   }
+  if (!split_ids.empty())
+    p.method += "; cavity " + split_ids + " split in space over all " + std::to_string(ranks) +
+                " ranks (slabs of whole cell layers, cut by particle count at every list build)";
   for (int c = 0; c < n; ++c) {
-    p.owner[static_cast<size_t>(c)] = part[static_cast<size_t>(c)];
-    p.rank_weight[static_cast<size_t>(part[static_cast<size_t>(c)])] += weight[static_cast<size_t>(c)];
+    const size_t cavity = static_cast<size_t>(c);
+    if (p.owner[cavity] == kSplitCavity) {
+      for (double& w : p.rank_weight) w += weight[cavity] / ranks;
+      part[cavity] = -1;
+      continue;
+    }
+    p.owner[cavity] = part[cavity];
+    p.rank_weight[static_cast<size_t>(part[cavity])] += weight[cavity];
   }
   for (size_t v = 0; v < g.adjacent.size(); ++v)
     for (const auto& [other, links] : g.adjacent[v])
-      if (static_cast<size_t>(other) > v && part[v] != part[static_cast<size_t>(other)]) p.cut_links += links;
+      if (static_cast<size_t>(other) > v && part[v] >= 0 && part[static_cast<size_t>(other)] >= 0 &&
+          part[v] != part[static_cast<size_t>(other)])
+        p.cut_links += links;
   return p;
 }
 

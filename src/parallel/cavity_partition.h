@@ -9,11 +9,17 @@
 #include <vector>
 
 #include "model/model.h"
+#include "solver/rank_link.h"
 
 namespace pdamp {
 
+/// A cavity is split in space over every rank when it alone would load a rank past this many times
+/// the mean: one cavity on 2 ranks (2x) is split; 16 equal cavities on 20 ranks (1.25x) are not,
+/// one per rank; 2 equal cavities on 3 ranks (1.5x) are.
+constexpr double kSplitShares = 1.25;
+
 struct CavityPartition {
-  std::vector<int> owner;           ///< rank of each cavity, in model order
+  std::vector<int> owner;           ///< rank of each cavity, in model order, or kSplitCavity
   std::vector<double> rank_weight;  ///< the cavities' weights summed per rank
   long long cut_links = 0;          ///< structural links between cavities on different ranks
   std::string method;               ///< how it was made, for the log
@@ -27,7 +33,9 @@ struct CavityPartition {
 std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries = {});
 
 /// Splits the cavities among `ranks` ranks (>= 1). The same input gives the same partition
-/// (METIS with a fixed seed). With no more cavities than ranks, cavity c goes to rank c.
+/// (METIS with a fixed seed). A cavity heavier than kSplitShares times a rank's fair share (the
+/// total over `ranks`) is split in space over every rank (kSplitCavity); with no more whole
+/// cavities than ranks, the q-th goes to rank q.
 CavityPartition partition_cavities(const Model& model, int ranks, const std::vector<double>& weight);
 
 }  // namespace pdamp

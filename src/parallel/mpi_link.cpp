@@ -1,5 +1,7 @@
 #include "parallel/mpi_link.h"
 
+#include <limits>
+
 #include "core/error.h"
 
 #if PDAMP_HAVE_MPI
@@ -63,6 +65,81 @@ std::vector<double> MpiLink::sum_in_rank_order(const std::vector<double>& values
   return sum;
 }
 
+namespace {
+
+/// The displacements of blocks of `counts` laid end to end, and their total.
+long long offsets_of(const std::vector<int>& counts, std::vector<int>& offsets) {
+  offsets.assign(counts.size(), 0);
+  long long total = 0;
+  for (size_t r = 0; r < counts.size(); ++r) {
+    if (total > std::numeric_limits<int>::max()) throw RunError("a message between ranks passed 2 GiB");
+    offsets[r] = static_cast<int>(total);
+    total += counts[r];
+  }
+  if (total > std::numeric_limits<int>::max()) throw RunError("a message between ranks passed 2 GiB");
+  return total;
+}
+
+int byte_count(const std::vector<unsigned char>& bytes) {
+  if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw RunError("a message between ranks passed 2 GiB");
+  return static_cast<int>(bytes.size());
+}
+
+}  // namespace
+
+RankMessages MpiLink::exchange(const RankMessages& to) {
+  const size_t n = static_cast<size_t>(ranks());
+  std::vector<int> send_counts(n, 0), receive_counts(n, 0), send_offsets, receive_offsets;
+  std::vector<unsigned char> out;
+  for (size_t r = 0; r < n; ++r) {
+    send_counts[r] = byte_count(to[r]);
+    out.insert(out.end(), to[r].begin(), to[r].end());
+  }
+  MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  offsets_of(send_counts, send_offsets);
+  std::vector<unsigned char> in(static_cast<size_t>(offsets_of(receive_counts, receive_offsets)));
+  MPI_Alltoallv(out.data(), send_counts.data(), send_offsets.data(), MPI_UNSIGNED_CHAR, in.data(),
+                receive_counts.data(), receive_offsets.data(), MPI_UNSIGNED_CHAR, MPI_COMM_WORLD);
+  traffic_.collectives += 2;
+  traffic_.bytes += static_cast<long long>(out.size() + n * sizeof(int));
+  RankMessages from(n);
+  for (size_t r = 0; r < n; ++r)
+    from[r].assign(in.begin() + receive_offsets[r], in.begin() + receive_offsets[r] + receive_counts[r]);
+  return from;
+}
+
+RankMessages MpiLink::all_gather(const std::vector<unsigned char>& mine) {
+  const size_t n = static_cast<size_t>(ranks());
+  int count = byte_count(mine);
+  std::vector<int> counts(n, 0), offsets;
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::vector<unsigned char> all(static_cast<size_t>(offsets_of(counts, offsets)));
+  MPI_Allgatherv(mine.data(), count, MPI_UNSIGNED_CHAR, all.data(), counts.data(), offsets.data(), MPI_UNSIGNED_CHAR,
+                 MPI_COMM_WORLD);
+  traffic_.collectives += 2;
+  traffic_.bytes += static_cast<long long>(mine.size() + sizeof(int));
+  RankMessages from(n);
+  for (size_t r = 0; r < n; ++r) from[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  return from;
+}
+
+std::vector<long long> MpiLink::sum_each(const std::vector<long long>& values) {
+  std::vector<long long> sum(values.size());
+  MPI_Allreduce(values.data(), sum.data(), static_cast<int>(values.size()), MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+  ++traffic_.collectives;
+  traffic_.bytes += static_cast<long long>(values.size() * sizeof(long long));
+  return sum;
+}
+
+std::vector<double> MpiLink::max_each(const std::vector<double>& values) {
+  std::vector<double> largest(values.size());
+  MPI_Allreduce(values.data(), largest.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  ++traffic_.collectives;
+  traffic_.bytes += static_cast<long long>(values.size() * sizeof(double));
+  return largest;
+}
+
 #else  // no MPI: the only rank
 
 double MpiLink::max_or_fail(double value, const std::string* failure) {
@@ -75,6 +152,10 @@ void MpiLink::end_step(const std::string* failure) {
 }
 void MpiLink::share_cavity_forces(std::vector<Vec3>&, const std::vector<int>&) {}
 std::vector<double> MpiLink::sum_in_rank_order(const std::vector<double>& values) { return values; }
+RankMessages MpiLink::exchange(const RankMessages& to) { return to; }
+RankMessages MpiLink::all_gather(const std::vector<unsigned char>& mine) { return {mine}; }
+std::vector<long long> MpiLink::sum_each(const std::vector<long long>& values) { return values; }
+std::vector<double> MpiLink::max_each(const std::vector<double>& values) { return values; }
 
 #endif
 

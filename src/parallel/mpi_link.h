@@ -28,6 +28,10 @@ class MpiLink final : public RankLink {
   const std::vector<double>& agreed() const { return agreed_; }
   void share_cavity_forces(std::vector<Vec3>& force, const std::vector<int>& owner) override;
   std::vector<double> sum_in_rank_order(const std::vector<double>& values) override;
+  RankMessages exchange(const RankMessages& to) override;
+  RankMessages all_gather(const std::vector<unsigned char>& mine) override;
+  std::vector<long long> sum_each(const std::vector<long long>& values) override;
+  std::vector<double> max_each(const std::vector<double>& values) override;
   const LinkTraffic& traffic() const { return traffic_; }
 
  private:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
+#include <unordered_map>
 
 #include "core/error.h"
 
@@ -53,33 +55,77 @@ void pack_lists(std::vector<PairEntry> pairs, std::vector<WallEntry> walls,
 
 }  // namespace
 
-SolverState part_of_state(const SolverState& whole, const std::vector<int>& owner, int rank) {
+SolverState part_of_state(const SolverState& whole, const std::vector<int>& owner, int rank, int ranks,
+                          SlabPlacement* placement) {
   SolverState s = replicated(whole);
   const ParticleState& p = whole.particles;
-  std::vector<int> local(p.size(), -1);
-  std::vector<size_t> kept;
+  // Each particle's place in its cavity, and its owner: a split cavity's particles are cut into
+  // runs of equal count, rank after rank, in the whole cavity's order (any cut keeps the serial
+  // order; the next list build cuts by slab).
+  std::vector<long long> in_cavity(p.size()), count(owner.size(), 0);
   for (size_t k = 0; k < p.size(); ++k) {
     const size_t cavity = static_cast<size_t>(p.cavity[k]);
-    if (cavity >= owner.size()) throw RunError("restart: a particle names a cavity that does not exist");
-    if (owner[cavity] != rank) continue;
-    local[k] = static_cast<int>(kept.size());
-    kept.push_back(k);
+    if (p.cavity[k] < 0 || cavity >= owner.size())
+      throw RunError("restart: a particle names a cavity that does not exist");
+    in_cavity[k] = count[cavity]++;
   }
+  const long long n_ranks = std::max(ranks, 1);
+  auto holder_of = [&](size_t k) {
+    const size_t cavity = static_cast<size_t>(p.cavity[k]);
+    if (owner[cavity] != kSplitCavity) return owner[cavity];
+    int r = static_cast<int>(in_cavity[k] * n_ranks / count[cavity]);
+    while (r + 1 < n_ranks && count[cavity] * (r + 1) / n_ranks <= in_cavity[k]) ++r;
+    while (r > 0 && count[cavity] * r / n_ranks > in_cavity[k]) --r;
+    return r;
+  };
+  std::vector<int> holder(p.size());
+  std::vector<char> own(p.size()), needed(p.size());
+  for (size_t k = 0; k < p.size(); ++k) {
+    holder[k] = holder_of(k);
+    own[k] = needed[k] = holder[k] == rank;
+  }
+  auto valid = [&](int k) { return k >= 0 && static_cast<size_t>(k) < p.size(); };
+  for (const PairEntry& e : whole.lists.pairs) {
+    if (!valid(e.i) || !valid(e.j)) throw RunError("restart: a neighbour pair names a particle that does not exist");
+    if (p.cavity[static_cast<size_t>(e.i)] != p.cavity[static_cast<size_t>(e.j)])
+      throw RunError("restart: a neighbour pair joins particles of different cavities");
+    // A pair across ranks: the other side is a ghost here.
+    if (own[static_cast<size_t>(e.i)] || own[static_cast<size_t>(e.j)])
+      needed[static_cast<size_t>(e.i)] = needed[static_cast<size_t>(e.j)] = 1;
+  }
+  std::vector<int> local(p.size(), -1);
+  std::vector<size_t> kept;
+  for (size_t k = 0; k < p.size(); ++k)
+    if (needed[k]) {
+      local[k] = static_cast<int>(kept.size());
+      kept.push_back(k);
+    }
   s.particles = p;
   s.particles.reorder(kept);
   s.particles.resize(kept.size());
-  auto held = [&](int k) { return k >= 0 && static_cast<size_t>(k) < p.size() && local[static_cast<size_t>(k)] >= 0; };
+  if (placement) {
+    placement->own_all(kept.size(), rank);
+    for (size_t q = 0; q < kept.size(); ++q) {
+      const size_t k = kept[q];
+      placement->holder[q] = holder[k];
+      placement->ghost[q] = own[k] ? 0 : 1;
+      if (owner[static_cast<size_t>(p.cavity[k])] == kSplitCavity) placement->key[q] = in_cavity[k];
+    }
+  } else {
+    for (size_t k : kept)
+      if (!own[k]) throw RunError("restart: a split cavity's part needs a placement for its ghosts");
+  }
   std::vector<PairEntry> pairs;
   std::vector<WallEntry> walls;
   for (PairEntry e : whole.lists.pairs) {
-    if (!held(e.i)) continue;
-    if (!held(e.j)) throw RunError("restart: a neighbour pair joins particles of different cavities");
+    if (!own[static_cast<size_t>(e.i)] && !own[static_cast<size_t>(e.j)]) continue;
     e.i = local[static_cast<size_t>(e.i)];
     e.j = local[static_cast<size_t>(e.j)];
     pairs.push_back(e);
   }
   for (WallEntry e : whole.lists.walls) {
-    if (!held(e.i)) continue;
+    if (!valid(e.i)) throw RunError("restart: a wall contact names a particle that does not exist");
+    if (!own[static_cast<size_t>(e.i)]) continue;
     e.i = local[static_cast<size_t>(e.i)];
     walls.push_back(e);
   }
@@ -98,11 +144,9 @@ SolverState whole_state(const std::vector<SolverState>& parts) {
   SolverState s = replicated(parts[0]);
   const size_t cavities = parts[0].cavities.offset.size();
   // The new index of each part's particles: cavity after cavity, each from the part that has it.
-  std::vector<std::vector<int>> global(parts.size());
   std::vector<std::vector<std::vector<size_t>>> members(parts.size(), std::vector<std::vector<size_t>>(cavities));
   for (size_t r = 0; r < parts.size(); ++r) {
     const ParticleState& p = parts[r].particles;
-    global[r].assign(p.size(), -1);
     for (size_t k = 0; k < p.size(); ++k) {
       const size_t c = static_cast<size_t>(p.cavity[k]);
       if (c >= cavities) throw RunError("a rank's particle names a cavity that does not exist");
@@ -112,12 +156,20 @@ SolverState whole_state(const std::vector<SolverState>& parts) {
   std::vector<std::pair<size_t, size_t>> source;  // (part, local index) of each whole-state particle
   for (size_t c = 0; c < cavities; ++c)
     for (size_t r = 0; r < parts.size(); ++r)
-      for (size_t k : members[r][c]) {
-        global[r][k] = static_cast<int>(source.size());
-        source.emplace_back(r, k);
-      }
+      for (size_t k : members[r][c]) source.emplace_back(r, k);
   s.particles.resize(0);
   for (const auto& [r, k] : source) append_entry(parts[r].particles, k, s.particles);
+  // Entries by node id: a part of a split cavity lists pairs whose j another part holds.
+  std::unordered_map<int, int> global_of_node;
+  for (size_t k = 0; k < s.particles.size(); ++k)
+    if (!global_of_node.emplace(s.particles.node_id[k], static_cast<int>(k)).second)
+      throw RunError("two ranks hold particle " + std::to_string(s.particles.node_id[k]));
+  auto global = [&](int node) {
+    const auto it = global_of_node.find(node);
+    if (it == global_of_node.end())
+      throw RunError("a rank lists a contact of particle " + std::to_string(node) + ", which no rank holds");
+    return it->second;
+  };
   // The entries in a serial build's order (neighbour_lists.cpp): pairs by (i, j), walls by (i, wall).
   struct Pair {
     PairEntry e;
@@ -131,12 +183,12 @@ SolverState whole_state(const std::vector<SolverState>& parts) {
   std::vector<Wall> walls;
   for (size_t r = 0; r < parts.size(); ++r) {
     for (PairEntry e : parts[r].lists.pairs) {
-      e.i = global[r].at(static_cast<size_t>(e.i));
-      e.j = global[r].at(static_cast<size_t>(e.j));
+      e.i = global(e.i_node);
+      e.j = global(e.j_node);
       pairs.push_back({e, &parts[r].store});
     }
     for (WallEntry e : parts[r].lists.walls) {
-      e.i = global[r].at(static_cast<size_t>(e.i));
+      e.i = global(e.i_node);
       walls.push_back({e, &parts[r].store});
     }
   }

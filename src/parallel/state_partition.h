@@ -4,18 +4,24 @@
 // a run written under P ranks continues under any other count, or serially.
 #include <vector>
 
+#include "solver/cavity_slabs.h"
 #include "solver/solver_state.h"
 
 namespace pdamp {
 
-/// The part of `whole` that rank `rank` holds: the particles of its cavities (`owner`: the rank of
-/// each cavity) in their order, the list entries of those particles with their histories, and
-/// every replicated value (structure, cavities, time). The work totals and the particles' external
-/// work are sums over particles: rank 0 carries them, the others start from zero.
-SolverState part_of_state(const SolverState& whole, const std::vector<int>& owner, int rank);
+/// The part of `whole` that rank `rank` of `ranks` holds: the particles of its cavities (`owner`:
+/// the rank of each cavity, or kSplitCavity) in their order, and of each split cavity a run of
+/// its particles (runs of equal count, rank after rank, in the cavity's order) with the ghosts its
+/// pairs need; the list entries of those particles with their histories, and every replicated
+/// value (structure, cavities, time). `placement` gets where each particle sits (it must be given
+/// when a cavity is split). The work totals and the particles' external work are sums over
+/// particles: rank 0 carries them, the others start from zero.
+SolverState part_of_state(const SolverState& whole, const std::vector<int>& owner, int rank, int ranks = 1,
+                          SlabPlacement* placement = nullptr);
 
-/// The whole state from every rank's part, in rank order: the particles cavity after cavity (as
-/// the serial run orders them), each cavity's in its rank's order; the lists remapped and sorted as
+/// The whole state from every rank's part (its own particles, ExplicitSolver::save_state), in rank
+/// order: the particles cavity after cavity (as the serial run orders them), each cavity's in its
+/// ranks' order; the lists remapped by node id and sorted as
 /// a serial build sorts them; the histories packed in list order; the sums added in rank order.
 /// The replicated values are rank 0's.
 SolverState whole_state(const std::vector<SolverState>& parts);

@@ -34,6 +34,7 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
                                RankShare share)
     : model_(&model),
       share_(std::move(share)),
+      slabs_(share_),
       dt_(step.dt),
       body_(model.gravity, model.centrifugal),
       laws_(select_contact_laws(model)),
@@ -46,21 +47,34 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
       ladder_(model.controls.adaptive_step ? step_ladder(model, step) : StepLadder{}),
       rung_(kLadderStart),
       pass_buffers_(threads_) {
-  // The whole model's particles decide the skin and the initial positions; this rank holds those
-  // of its cavities (all of them in a serial run).
+  // The whole model's particles decide the skin, the grid's cells and the initial positions; this
+  // rank holds those of its cavities (all of them in a serial run), and a share of each split
+  // cavity's in model order, which the first list build deals out by slab.
   std::unordered_map<int, int> cavity_index;
   for (size_t c = 0; c < model.cavities.size(); ++c) cavity_index[model.cavities[c].id] = static_cast<int>(c);
   std::vector<int> model_cavity(model.particles.size());
+  std::vector<long long> in_cavity(model.particles.size()), cavity_count(model.cavities.size(), 0);
   double d_sum = 0.0;
-  size_t n = 0;
   for (size_t m = 0; m < model.particles.size(); ++m) {
     model_cavity[m] = cavity_index.at(model.particles[m].cavity);
+    in_cavity[m] = cavity_count[static_cast<size_t>(model_cavity[m])]++;
     d_sum += 2.0 * model.particles[m].radius;
-    n += share_.holds(model_cavity[m]) ? 1 : 0;
+    r_max_ = std::max(r_max_, model.particles[m].radius);
   }
+  const long long ranks = share_.link ? share_.link->ranks() : 1;
+  auto loads = [&](size_t m) {
+    const int c = model_cavity[m];
+    if (!share_.splits(c)) return share_.holds(c);
+    const long long count = cavity_count[static_cast<size_t>(c)];
+    return in_cavity[m] >= count * share_.rank / ranks && in_cavity[m] < count * (share_.rank + 1) / ranks;
+  };
+  size_t n = 0;
+  for (size_t m = 0; m < model.particles.size(); ++m) n += loads(m) ? 1 : 0;
   particles_.resize(n);
+  if (slabs_.active()) placement_.own_all(n, share_.rank);
   for (size_t m = 0, k = 0; m < model.particles.size(); ++m) {
-    if (!share_.holds(model_cavity[m])) continue;
+    if (!loads(m)) continue;
+    if (slabs_.active() && share_.splits(model_cavity[m])) placement_.key[k] = in_cavity[m];
     const ParticleSphere& s = model.particles[m];
     const Material& mat = model.part_material(s.part);
     particles_.node_id[k] = s.node;
@@ -108,6 +122,7 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
     x0_[model.particles[m].node] = model.particles[m].position + cavity_offset_[static_cast<size_t>(model_cavity[m])];
 
   for (size_t k = 0; k < n; ++k) particles_.body_potential0[k] = particles_.mass[k] * body_.potential(particles_.x[k]);
+  if (slabs_.active()) context_.reaction_log = &reaction_log_;
   particle_loads_ = body_.has_coriolis();
   for (const SineLoad& l : model.sine_loads) particle_loads_ = particle_loads_ || structure_.index_of(l.node) < 0;
   for (const SweepLoad& l : model.sweep_loads) particle_loads_ = particle_loads_ || structure_.index_of(l.node) < 0;
@@ -148,20 +163,30 @@ void ExplicitSolver::update_cavities() {
   }
 }
 
-void ExplicitSolver::rebuild_lists() {
-  // Keep neighbours close in memory: sort the particles by grid cell before listing them.
-  double r_max = 0.0;
-  for (double r : particles_.radius) r_max = std::max(r_max, r);
-  const std::vector<size_t> order = spatial_order(particles_, 2.0 * r_max + skin_);
-  particles_.reorder(order);
+void ExplicitSolver::index_particles() {
   index_of_node_.clear();
-  for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
-  lists_.build(particles_, walls_, cavity_offset_, skin_, store_);
+  for (size_t k = 0; k < particles_.size(); ++k)
+    if (!ghost(k)) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
+  context_.ghost = placement_.ghost.empty() ? nullptr : placement_.ghost.data();
+}
+
+void ExplicitSolver::rebuild_lists() {
+  // Keep neighbours close in memory: sort the particles by grid cell before listing them. A split
+  // cavity's particles are first dealt to the ranks by the whole cavity's grid.
+  const double cell = 2.0 * r_max_ + skin_;
+  if (slabs_.active()) slabs_.deal(particles_, placement_, lists_, store_, cell);
+  const std::vector<size_t> order = spatial_order(particles_, cell, slabs_.active() ? &placement_.key : nullptr);
+  particles_.reorder(order);
+  if (slabs_.active()) placement_.reorder(order);
+  index_particles();
+  lists_.build(particles_, walls_, cavity_offset_, skin_, store_, context_.ghost ? &placement_.ghost : nullptr);
+  if (slabs_.active()) slabs_.plan_refresh(particles_, placement_, lists_);
   choose_contact_threads();
   adapt_step();
   // A centre outside a faceted cavity has left it (flat and cylindrical walls are checked in every
   // force pass, which runs on these lists right after).
   for (size_t k = 0; k < particles_.size(); ++k) {
+    if (ghost(k)) continue;  // its owner checks it
     const Cavity& cavity = model_->cavities[static_cast<size_t>(particles_.cavity[k])];
     if (cavity.kind == CavityKind::Shell && watch_.escaped < 0 &&
         !cavity.holds_sphere(particles_.x[k] - cavity_offset_[static_cast<size_t>(particles_.cavity[k])], 0.0, 0.0)) {
@@ -246,6 +271,7 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
   timer_.mark(Phase::ClearForces);
 
   for (Vec3& f : cavity_force_) f.setZero();
+  reaction_log_.clear();
   context_.dt = dt_for_work;
   watch_.worst_overlap = 0.0;
   if (contact_threads_ > 1) {
@@ -254,8 +280,12 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
     laws_.pairs(p, lists_.pairs, store_, context_, work_, watch_);
     laws_.walls(p, lists_.walls, store_, context_, work_, watch_);
   }
-  // A run over ranks: every rank steps the structure, from every cavity's force.
-  if (share_.link) share_.link->share_cavity_forces(cavity_force_, share_.cavity_owner);
+  // A run over ranks: every rank steps the structure, from every cavity's force (summed in the
+  // serial order from every wall force when a cavity is split).
+  if (slabs_.active())
+    slabs_.share_reactions(reaction_log_, cavity_force_);
+  else if (share_.link)
+    share_.link->share_cavity_forces(cavity_force_, share_.cavity_owner);
   timer_.mark(Phase::Contacts);
 
   for (Vec3& r : reaction_) r.setZero();
@@ -268,7 +298,7 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
   if (particle_loads_) {
     for (size_t k = 0; k < n; ++k) {
       p.force[k] += applied[k];
-      particle_external_ += 0.5 * dt_for_work * (p.applied[k] + applied[k]).dot(p.v[k]);
+      if (!ghost(k)) particle_external_ += 0.5 * dt_for_work * (p.applied[k] + applied[k]).dot(p.v[k]);
     }
     p.applied.swap(applied);
   }
@@ -279,6 +309,7 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
 void ExplicitSolver::step() {
   timer_.start();
   const double max_move = kick_and_drift(dt_);
+  if (slabs_.active()) slabs_.refresh(particles_);  // the ghosts where their owners moved them
   timer_.mark(Phase::Integrate);
   update_cavities();
   timer_.mark(Phase::Cavities);
@@ -302,7 +333,9 @@ double ExplicitSolver::kick_and_drift(double dt) {
   on_particle_runs(loop_threads_, pass_buffers_, p.size(), [&](int t, size_t first, size_t end) {
     double max_move2 = 0.0;
     bool finite = true;
+    const std::uint8_t* ghost = context_.ghost;  // a ghost moves where its owner moves it
     for (size_t k = first; k < end; ++k) {
+      if (ghost && ghost[k]) continue;
       p.v[k] += half * p.inv_mass[k] * p.force[k];
       p.omega[k] += half * p.inv_inertia[k] * p.torque[k];
       p.x[k] += dt * p.v[k];
@@ -321,7 +354,7 @@ double ExplicitSolver::kick_and_drift(double dt) {
   std::string failure;
   if (!finite)
     for (size_t k = 0; k < p.size() && failure.empty(); ++k)
-      if (!p.x[k].allFinite()) failure = at_step(time_, steps_, not_finite_message(p.node_id[k]));
+      if (!ghost(k) && !p.x[k].allFinite()) failure = at_step(time_, steps_, not_finite_message(p.node_id[k]));
   return std::sqrt(max_or_fail(max_move2, failure.empty() ? nullptr : &failure));
 }
 
@@ -400,12 +433,13 @@ EnergyLedger ExplicitSolver::energy() const {
   std::vector<double> sums(kParticleSums, 0.0);
   const ParticleState& p = particles_;
   for (size_t k = 0; k < p.size(); ++k) {
+    if (ghost(k)) continue;
     sums[kKinetic] += 0.5 * p.mass[k] * p.v[k].squaredNorm() + 0.5 / p.inv_inertia[k] * p.omega[k].squaredNorm();
     sums[kBody] += p.mass[k] * body_.potential(p.x[k]) - p.body_potential0[k];
   }
   // Elastic energy now held in the contacts, split like the dissipation.
   for (const PairEntry& c : lists_.pairs)
-    if (c.slot >= 0) {
+    if (c.slot >= 0 && !ghost(static_cast<size_t>(c.i))) {  // i's owner books a pair across ranks
       sums[kHeldPpNormal] += store_.slot(c.slot)[HistorySlot::kNormalEnergy];
       sums[kHeldPpTangential] += store_.slot(c.slot)[HistorySlot::kTangentialEnergy];
     }

@@ -13,6 +13,7 @@
 #include "contact/walls.h"
 #include "model/model.h"
 #include "solver/body_loads.h"
+#include "solver/cavity_slabs.h"
 #include "solver/energy_ledger.h"
 #include "solver/rank_link.h"
 #include "solver/run_view.h"
@@ -96,12 +97,18 @@ class ExplicitSolver final : public RunView {
   int contact_threads() const { return contact_threads_; }
   /// The complete dynamic state (solver/solver_state.h), and back: a solver built from the same model
   /// and given a saved state continues exactly as the saved one would have. restore_state throws
-  /// RunError when the state does not fit this model (sizes, dt, history stride).
+  /// RunError when the state does not fit this model (sizes, dt, history stride). Over ranks the
+  /// state is this rank's own particles only (its ghosts left out), and `placement` says where the
+  /// particles of a restored part sit (parallel/state_partition.h; empty: all this rank's own).
   SolverState save_state() const override;
-  void restore_state(const SolverState& s);
+  void restore_state(const SolverState& s, const SlabPlacement& placement = {});
   /// A run over ranks that splits its cavities anew: this rank now holds `share`'s cavities, whose
   /// state is `part` (parallel/state_partition.h). Throws RunError as restore_state does.
-  void take_cavities(RankShare share, const SolverState& part);
+  void take_cavities(RankShare share, const SolverState& part, const SlabPlacement& placement = {});
+  /// The split cavities' ghosts refreshed on this rank each step, and the particles it sends for
+  /// others' (0 without split cavities).
+  size_t ghosts() const { return slabs_.ghosts(); }
+  size_t ghosts_sent() const { return slabs_.sent_per_step(); }
   /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
   std::vector<long long> entries_per_cavity() const;
   int particle_index(int node_id) const override;
@@ -125,13 +132,21 @@ class ExplicitSolver final : public RunView {
   /// Throws RunError with `failure` (null: none), on every rank of a run over several when any has one.
   double max_or_fail(double value, const std::string* failure);
   void check_energy_growth();
+  /// Whether particle k is a ghost (another rank's, solver/cavity_slabs.h).
+  bool ghost(size_t k) const { return !placement_.ghost.empty() && placement_.ghost[k] != 0; }
+  /// After the particles were reordered or restored: the node index and the contact pass's mask.
+  void index_particles();
 
   const Model* model_;
   RankShare share_;
+  CavitySlabs slabs_;        ///< the cavities split over ranks (inactive without)
+  SlabPlacement placement_;  ///< by particle, while slabs_ is active
+  std::vector<WallReaction> reaction_log_;
   double dt_;
   double time_ = 0.0;
   long long steps_ = 0;
   double skin_ = 0.0;
+  double r_max_ = 0.0;  ///< the model's largest radius (the grid's cells)
   BodyLoads body_;
   ContactLaws laws_;
   MaterialTable materials_;

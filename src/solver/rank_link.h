@@ -1,6 +1,7 @@
 #pragma once
 // One run over several ranks (processes): each rank holds whole cavities, their particles and
-// their contacts; every rank holds the whole structure and steps it from the same forces. The
+// their contacts, and a slab of each cavity too big for one rank (solver/cavity_slabs.h); every
+// rank holds the whole structure and steps it from the same forces. The
 // solver meets the other ranks at fixed points of its step through a RankLink, and nowhere else;
 // the link's implementation (MPI) lives above the solver. A serial run has no link.
 //
@@ -15,6 +16,12 @@
 #include "core/vec3.h"
 
 namespace pdamp {
+
+/// The owner of a cavity split over every rank, each holding a slab of it (solver/cavity_slabs.h).
+constexpr int kSplitCavity = -1;
+
+/// Bytes for each rank (a message to rank r is entry r), or from each rank.
+using RankMessages = std::vector<std::vector<unsigned char>>;
 
 class RankLink {
  public:
@@ -32,15 +39,33 @@ class RankLink {
   /// Collective: the element-wise sum of every rank's `values`, added in rank order (the same bits
   /// on every rank).
   virtual std::vector<double> sum_in_rank_order(const std::vector<double>& values) = 0;
+  /// Collective: every rank's message to every other (entry r of `to`: for rank r, this rank's own
+  /// included); returns what each rank sent this one.
+  virtual RankMessages exchange(const RankMessages& to) = 0;
+  /// Collective: every rank's bytes, in rank order, on every rank.
+  virtual RankMessages all_gather(const std::vector<unsigned char>& mine) = 0;
+  /// Collective: the element-wise sum and largest of every rank's values.
+  virtual std::vector<long long> sum_each(const std::vector<long long>& values) = 0;
+  virtual std::vector<double> max_each(const std::vector<double>& values) = 0;
 };
 
 /// Which cavities a rank's solver holds, and its link to the others.
 struct RankShare {
   RankLink* link = nullptr;       ///< null: a serial run, which holds everything
-  std::vector<int> cavity_owner;  ///< the rank holding each cavity (model order); empty: all here
+  std::vector<int> cavity_owner;  ///< the rank holding each cavity (model order), or kSplitCavity; empty: all here
   int rank = 0;
 
-  bool holds(int cavity) const { return cavity_owner.empty() || cavity_owner[static_cast<size_t>(cavity)] == rank; }
+  bool holds(int cavity) const {
+    return cavity_owner.empty() || cavity_owner[static_cast<size_t>(cavity)] == rank || splits(cavity);
+  }
+  bool splits(int cavity) const {
+    return !cavity_owner.empty() && cavity_owner[static_cast<size_t>(cavity)] == kSplitCavity;
+  }
+  bool splits_any() const {
+    for (int owner : cavity_owner)
+      if (owner == kSplitCavity) return true;
+    return false;
+  }
 };
 
 }  // namespace pdamp

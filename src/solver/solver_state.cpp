@@ -1,6 +1,7 @@
 // save_state / restore_state of the structure and the solver (solver/solver_state.h).
 #include "solver/solver_state.h"
 
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -63,6 +64,19 @@ SolverState ExplicitSolver::save_state() const {
   structure_.save_state(s.structure);
   lists_.save_state(s.lists);
   store_.save_state(s.store);
+  if (!placement_.ghost.empty()) {
+    // This rank's own particles and the entries whose i it owns: each contact once over the ranks.
+    // An entry's j may be a ghost, left out: the whole state (parallel/state_partition.h) finds
+    // both sides by node id.
+    std::vector<size_t> own;
+    for (size_t k = 0; k < particles_.size(); ++k)
+      if (!ghost(k)) own.push_back(k);
+    s.particles.reorder(own);
+    s.particles.resize(own.size());
+    s.lists.pairs.erase(std::remove_if(s.lists.pairs.begin(), s.lists.pairs.end(),
+                                       [&](const PairEntry& e) { return ghost(static_cast<size_t>(e.i)); }),
+                        s.lists.pairs.end());
+  }
   s.work = work_;
   s.particle_external = particle_external_;
   s.initial_stored = initial_stored_;
@@ -72,7 +86,7 @@ SolverState ExplicitSolver::save_state() const {
   return s;
 }
 
-void ExplicitSolver::restore_state(const SolverState& s) {
+void ExplicitSolver::restore_state(const SolverState& s, const SlabPlacement& placement) {
   // An adaptive step (DTADAPT 1) is part of the state; a fixed one must be this model's.
   if (adaptive_step() ? !(s.dt > 0.0 && std::isfinite(s.dt)) : std::memcmp(&s.dt, &dt_, sizeof dt_) != 0)
     throw RunError("restart: the saved time step " + std::to_string(s.dt) + " is not this model's " +
@@ -80,6 +94,8 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   const size_t n = particles_.size();
   check_sizes(s.particles, n, "the particles");
   check_sizes(s.cavities, cavity_offset_.size(), "the cavities");
+  if (slabs_.active() ? placement.size() != n : placement.size() != 0)
+    throw RunError("restart: the ranks' placement of the particles does not match them");
   if (s.reaction.size() != reaction_.size()) throw RunError("restart: the reactions do not match this model's nodes");
   if (s.lists.offset_at_build.size() != cavity_offset_.size())
     throw RunError("restart: the lists' cavity offsets do not match this model's cavities");
@@ -115,21 +131,25 @@ void ExplicitSolver::restore_state(const SolverState& s) {
   cavity_velocity_ = s.cavities.velocity;
   cavity_force_ = s.cavities.force;
   reaction_ = s.reaction;
-  index_of_node_.clear();
-  for (size_t k = 0; k < particles_.size(); ++k) index_of_node_[particles_.node_id[k]] = static_cast<int>(k);
+  placement_ = placement;
+  index_particles();
+  if (slabs_.active()) slabs_.plan_refresh(particles_, placement_, lists_);
   watch_ = ContactWatch{};
   choose_contact_threads();
 }
 
-void ExplicitSolver::take_cavities(RankShare share, const SolverState& part) {
+void ExplicitSolver::take_cavities(RankShare share, const SolverState& part, const SlabPlacement& placement) {
   share_ = std::move(share);
+  slabs_ = CavitySlabs(share_);
+  context_.reaction_log = slabs_.active() ? &reaction_log_ : nullptr;
   particles_.resize(part.particles.size());  // restore_state checks the part against this count
-  restore_state(part);
+  restore_state(part, placement);
 }
 
 std::vector<long long> ExplicitSolver::entries_per_cavity() const {
   std::vector<long long> entries(cavity_offset_.size(), 0);
-  for (const PairEntry& e : lists_.pairs) ++entries[static_cast<size_t>(particles_.cavity[static_cast<size_t>(e.i)])];
+  for (const PairEntry& e : lists_.pairs)
+    if (!ghost(static_cast<size_t>(e.i))) ++entries[static_cast<size_t>(particles_.cavity[static_cast<size_t>(e.i)])];
   for (const WallEntry& e : lists_.walls) ++entries[static_cast<size_t>(particles_.cavity[static_cast<size_t>(e.i)])];
   return entries;
 }

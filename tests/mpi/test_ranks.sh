@@ -10,8 +10,11 @@
 # restart        a restart file written under 2 ranks continued serially and under 3 ranks, one
 #                written serially continued under 2: each continuation's history is the
 #                uninterrupted serial run's, byte for byte
-# single_cavity  the 2 000-sphere bed, the 64-sphere damper and a settled bed of 64 (contacts at
-#                t = 0), one cavity each, at 2 ranks
+# single_cavity  the 2 000-sphere bed, the 64-sphere damper shaken at resonance and a settled bed
+#                of 64 (contacts at t = 0), one cavity each and so split in space, at 2 and 3
+#                ranks: history.csv and the bed's frames byte-identical, energy.csv within 1e-12;
+#                the damper at 2 ranks of 2 threads; the bed's restart files written under 2
+#                ranks continued serially and under 3, and a serial one under 2
 # failure        a particle that escapes on one rank, and a bad deck: every rank stops, the
 #                message is printed once, exit status 1 and 2
 set -euo pipefail
@@ -95,22 +98,41 @@ case "$case_name" in
     echo "restart files continue under any rank count with the serial run's history"
     ;;
   single_cavity)
+    # One cavity each: split in space over every rank (slabs, ghosts, particles changing slab).
     bed=$root/input_decks/studies/ranks/settling_bed_2000.k
-    "$pdamp" run "$bed" -D STEPS=6000 -o "$work/bed1" > /dev/null
-    mpi 2 run "$bed" -D STEPS=6000 -o "$work/bed2" > /dev/null
-    same "$work/bed1/history.csv" "$work/bed2/history.csv" "2 000-sphere bed history"
-    energies_agree "$work/bed1/energy.csv" "$work/bed2/energy.csv"
+    "$pdamp" run "$bed" -o "$work/bed1" > /dev/null
     damper=$root/input_decks/paper/figure6c_64_spheres.k
-    "$pdamp" run "$damper" -D NSTEP=2 -D DWELL=0.003 -o "$work/d1" > /dev/null
-    mpi 2 run "$damper" -D NSTEP=2 -D DWELL=0.003 -o "$work/d2" > /dev/null
-    same "$work/d1/history.csv" "$work/d2/history.csv" "64-sphere damper history"
-    energies_agree "$work/d1/energy.csv" "$work/d2/energy.csv"
+    shaken=(-D NSTEP=2 -D DWELL=0.1 -D SFS=0.1 -D DTADAPT=1)  # 0.2 s shaken at resonance: 109 list builds
+    "$pdamp" run "$damper" "${shaken[@]}" -o "$work/d1" > /dev/null
     # A bed that starts settled: its contacts hold energy at t = 0, which the ledger books once.
-    bed=$root/input_decks/bench/w1b_settled_N64.k
-    "$pdamp" run "$bed" -D NSTEPS=4000 -o "$work/settled1" > /dev/null
-    mpi 2 run "$bed" -D NSTEPS=4000 -o "$work/settled2" > /dev/null
-    energies_agree "$work/settled1/energy.csv" "$work/settled2/energy.csv"
-    echo "one-cavity decks identical at 2 ranks"
+    settled=$root/input_decks/bench/w1b_settled_N64.k
+    "$pdamp" run "$settled" -D NSTEPS=40000 -o "$work/settled1" > /dev/null
+    for ranks in 2 3; do
+      mpi $ranks run "$bed" -o "$work/bed$ranks" > /dev/null
+      grep -q "split in space over all $ranks ranks" "$work/bed$ranks/pdamp.log" || fail "$ranks ranks: the bed was not split"
+      same "$work/bed1/history.csv" "$work/bed$ranks/history.csv" "2 000-sphere bed history at $ranks ranks"
+      for frame in "$work"/bed1/frames/*; do
+        same "$frame" "$work/bed$ranks/frames/$(basename "$frame")" "bed frame at $ranks ranks"
+      done
+      energies_agree "$work/bed1/energy.csv" "$work/bed$ranks/energy.csv"
+      mpi $ranks run "$damper" "${shaken[@]}" -o "$work/d$ranks" > /dev/null
+      same "$work/d1/history.csv" "$work/d$ranks/history.csv" "64-sphere damper history at $ranks ranks"
+      energies_agree "$work/d1/energy.csv" "$work/d$ranks/energy.csv"
+      mpi $ranks run "$settled" -D NSTEPS=40000 -o "$work/settled$ranks" > /dev/null
+      energies_agree "$work/settled1/energy.csv" "$work/settled$ranks/energy.csv"
+    done
+    # Threads inside the ranks, every phase threaded: the same bits.
+    mpi 2 run "$damper" "${shaken[@]}" --threads 2 --thread-every-phase -o "$work/d2t" > /dev/null
+    same "$work/d1/history.csv" "$work/d2t/history.csv" "64-sphere damper history at 2 ranks of 2 threads"
+    # Restarts of a split cavity: written under 2 ranks, continued serially and under 3; written
+    # serially, continued under 2.
+    "$pdamp" run --restart "$work/bed2/restart_000001.h5" "$bed" -o "$work/bed_2_then_1" > /dev/null
+    mpi 3 run --restart "$work/bed2/restart_000001.h5" "$bed" -o "$work/bed_2_then_3" > /dev/null
+    mpi 2 run --restart "$work/bed1/restart_000001.h5" "$bed" -o "$work/bed_1_then_2" > /dev/null
+    for continued in bed_2_then_1 bed_2_then_3 bed_1_then_2; do
+      continues "$work/bed1/history.csv" "$work/$continued/history.csv" 5.0e-4 "history of $continued"
+    done
+    echo "one-cavity decks split in space: identical at 2 and 3 ranks, with threads, and restarted across rank counts"
     ;;
   failure)
     # A sphere of the last cavity (not rank 0's) thrown at 1 km/s leaves its box.

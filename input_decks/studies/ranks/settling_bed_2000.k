@@ -3,13 +3,16 @@
 A bed of 2 000 steel spheres settling in one box: the one-cavity rank-count test deck
 $ ---------------------------------------------------------------------------------------------
 $ 2 000 spheres of 0.5 mm radius placed at random (SEED 3) in a 10 x 10 x 40 mm steel box on a
-$ fixed node, falling under 1e4 m/s^2 (the bottom layers hit the floor and the rest within the run) for STEPS steps. One cavity: pdamp's ranks hold whole
-$ cavities, so under mpirun one rank runs it all and the others wait (docs/scaling.md); the test
-$ checks that the outputs are still the serial run's.
+$ fixed node, falling under 1e4 m/s^2 (the bottom layers hit the floor and the rest within the
+$ run) for STEPS steps (20 000: t = 1.09e-3 s, 40 list builds). One cavity: under mpirun it is
+$ split in space over every rank, slabs of cell layers cut anew at each list build
+$ (docs/scaling.md); the test checks that the outputs are still the serial run's, byte for byte.
+$ Frames and restart files every OUT seconds.
 $   mpirun -np 2 build/pdamp run input_decks/studies/ranks/settling_bed_2000.k -o /tmp/bed_2
 $ ---------------------------------------------------------------------------------------------
 *PARAMETER
 I STEPS   , 20000
+R OUT     , 5.0e-4
 *NODE
 1, 0.0, 0.0, 0.0
 *ELEMENT_MASS
@@ -44,4 +47,8 @@ walls
 2.0e-5
 *DATABASE_GLSTAT
 2.0e-5
+*DATABASE_VTK
+&OUT
+*DATABASE_RESTART
+&OUT
 *END

@@ -58,6 +58,26 @@ TEST_CASE("no more cavities than ranks: one cavity per rank; one rank: all on ra
   CHECK(one.imbalance() == 1.0);
 }
 
+TEST_CASE("a cavity too heavy for one rank is split in space over every rank, the others stay whole",
+          "[parallel][partition]") {
+  const Model model = sixteen_cavities();
+  std::vector<double> weight(16, 10.0);
+  weight[5] = 1000.0;  // 87 % of the work: no rank could hold it whole and be balanced
+  const CavityPartition p = partition_cavities(model, 3, weight);
+  CHECK(p.owner[5] == kSplitCavity);
+  for (size_t c = 0; c < 16; ++c)
+    if (c != 5) CHECK((p.owner[c] >= 0 && p.owner[c] < 3));
+  CHECK(p.imbalance() < 1.1);  // its slabs are shared equally
+  CHECK(p.method.find("split in space") != std::string::npos);
+  // One cavity alone on two ranks is split; at 1.25 fair shares it is not.
+  CHECK(partition_cavities(model, 2, std::vector<double>(16, 1.0)).owner[0] != kSplitCavity);
+  std::vector<double> heavy(16, 1.0);
+  heavy[0] = 15.0 * 1.25 / 0.75 + 1e-9;  // just past 1.25 x (its share of the total is 1.25 / 2)
+  CHECK(partition_cavities(model, 2, heavy).owner[0] == kSplitCavity);
+  heavy[0] = 15.0 * 1.25 / 0.75 - 1e-9;
+  CHECK(partition_cavities(model, 2, heavy).owner[0] != kSplitCavity);
+}
+
 TEST_CASE("list entries add to a cavity's weight", "[parallel][partition]") {
   const Model model = sixteen_cavities();
   std::vector<long long> entries(16, 0);
