@@ -159,16 +159,25 @@ void log_run_setup(RunLog& log, const RunRequest& request, const ExplicitSolver&
 /// The ranks of a run under mpirun: how its cavities were split.
 void log_ranks(RunLog& log, const RunRanks& ranks) {
   const CavityPartition& p = ranks.partition();
-  std::string weights;
+  std::string weights, nodes;
   for (double w : p.rank_weight) weights += (weights.empty() ? "" : ", ") + format_significant(w);
+  std::vector<long long> nodes_of(static_cast<size_t>(ranks.size()), 0);
+  for (const int r : ranks.structure_owner()) ++nodes_of[static_cast<size_t>(r)];
+  for (long long count : nodes_of) nodes += (nodes.empty() ? "" : ", ") + std::to_string(count);
+  const std::string structure = ranks.structure_owner().empty()
+                                    ? "the structure is computed whole on every rank (fewer than " +
+                                          std::to_string(kSplitStructureFrom) + " structural nodes)"
+                                    : "structural nodes whose forces each rank computes " + nodes +
+                                          " (every rank steps them all from the shared accelerations)";
   log.line("Ranks: " + std::to_string(ranks.size()) + " (MPI), cavities placed by " + p.method +
            "; work per rank (particles) " + weights + ", imbalance " + format_significant(p.imbalance()) +
-           ", structural links cut " + std::to_string(p.cut_links) +
-           "; the structure is stepped on every rank; the trajectories are the serial run's bits");
+           ", structural links cut " + std::to_string(p.cut_links) + "; " + structure +
+           "; the trajectories are the serial run's bits");
 }
 
 /// What rank 0 sent to the others in the steps' collectives, per step, and in the outputs' gathers.
-void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
+void log_traffic(RunLog& log, const RunRanks& ranks, const ExplicitSolver& solver) {
+  const long long steps = solver.steps();
   const LinkTraffic t = ranks.traffic();
   const double per_step = steps > 0 ? 1.0 / static_cast<double>(steps) : 0.0;
   log.line("Communication (rank 0; the solver's link, which carries the loop's agreement, and the balance checks): " +
@@ -178,6 +187,10 @@ void log_traffic(RunLog& log, const RunRanks& ranks, long long steps) {
            format_significant(static_cast<double>(ranks.gathered_bytes())) + " bytes received; cavities split again " +
            std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +
            " steps)");
+  if (solver.ghosts() > 0 || solver.ghosts_sent() > 0)
+    log.line("Split cavities (rank 0, at the last list build): " + std::to_string(solver.own_particles()) +
+             " own particles, " + std::to_string(solver.ghosts()) + " ghosts refreshed and " +
+             std::to_string(solver.ghosts_sent()) + " particles sent to other ranks each step");
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.
@@ -351,7 +364,7 @@ RunOutcome run_job(const RunRequest& request) {
   if (root) {
     log->energy_balance(outcome.energy);
     log->performance(ranks ? static_cast<const RunView&>(*gathered) : solver, outcome.wall_seconds);
-    if (ranks) log_traffic(*log, *ranks, solver.steps());
+    if (ranks) log_traffic(*log, *ranks, solver);
   }
   return outcome;
 }

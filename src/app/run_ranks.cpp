@@ -12,6 +12,19 @@ RunRanks::RunRanks(const MpiSession& session, const Model& model)
       partition_(partition_cavities(model, session.size(), cavity_weights(model))),
       link_(session) {}
 
+RankShare RunRanks::share() { return {&link_, partition_.owner, structure_owner(), session_->rank()}; }
+
+std::vector<int> RunRanks::structure_owner() const {
+  std::vector<int> owner;
+  if (partition_.node_owner.empty()) return owner;
+  for (const Node& n : model_->nodes)  // the structure's node order (solver/structure.cpp)
+    if (model_->is_structural(n.id)) {
+      const auto it = partition_.node_owner.find(n.id);
+      owner.push_back(it == partition_.node_owner.end() ? 0 : it->second);
+    }
+  return owner;
+}
+
 RunRanks::Need RunRanks::need_of(const std::vector<std::string>& due) {
   Need need = Need::Nothing;
   for (const std::string& name : due)
@@ -40,7 +53,7 @@ SolverState RunRanks::whole_state_on_root(const ExplicitSolver& solver) {
     gathered_bytes_ += static_cast<long long>(bytes.size());
     states.push_back(state_from_bytes(bytes));
   }
-  return whole_state(states);
+  return whole_state(states, share().node_owner);
 }
 
 std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need need) {
@@ -68,9 +81,10 @@ std::unique_ptr<GatheredRun> RunRanks::gather(const ExplicitSolver& solver, Need
 
 void RunRanks::take_part(ExplicitSolver& solver, const SolverState& whole) {
   SlabPlacement placement;
-  SolverState part = part_of_state(whole, partition_.owner, rank(), size(), &placement);
-  if (!share().splits_any()) placement = {};
-  solver.take_cavities(share(), part, placement);
+  const RankShare mine = share();
+  SolverState part = part_of_state(whole, partition_.owner, rank(), size(), &placement, mine.node_owner);
+  if (!mine.splits_any()) placement = {};
+  solver.take_cavities(mine, part, placement);
 }
 
 std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {

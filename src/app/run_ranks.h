@@ -29,7 +29,9 @@ class RunRanks {
   int size() const { return session_->size(); }
   int rank() const { return session_->rank(); }
   /// What this rank's solver holds.
-  RankShare share() { return {&link_, partition_.owner, session_->rank()}; }
+  RankShare share();
+  /// The rank that computes each structural node (the structure's node order).
+  std::vector<int> structure_owner() const;
   const CavityPartition& partition() const { return partition_; }
   /// What this rank sent in the step's collectives: the solver's link and the balance checks.
   LinkTraffic traffic() const {

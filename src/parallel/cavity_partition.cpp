@@ -19,6 +19,7 @@ struct PartitionGraph {
   std::vector<double> weight;
   size_t cavities = 0;  // cavity c is vertex c; node k is vertex cavities + k
   long long edges = 0;
+  std::map<int, int> vertex_of_node;  // by node id
 
   void link(int a, int b) {
     if (a == b) return;
@@ -40,7 +41,7 @@ PartitionGraph partition_graph(const Model& model, const std::vector<double>& ca
   g.cavities = model.cavities.size();
   std::set<int> particle_nodes;  // particle centres are not structure
   for (const ParticleSphere& s : model.particles) particle_nodes.insert(s.node);
-  std::map<int, int> vertex_of_node;
+  std::map<int, int>& vertex_of_node = g.vertex_of_node;
   for (const Node& n : model.nodes)
     if (!particle_nodes.count(n.id) && !vertex_of_node.count(n.id))
       vertex_of_node[n.id] = static_cast<int>(g.cavities + vertex_of_node.size());
@@ -102,6 +103,7 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
   const PartitionGraph g = partition_graph(model, graph_weight);
   std::vector<int> part(g.adjacent.size(), 0);
   const int whole_count = static_cast<int>(whole.size());
+  bool metis = false;
   if (ranks <= 1) {
     p.method = "one rank";
   } else if (whole_count <= ranks) {
@@ -132,6 +134,7 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
       throw RunError("METIS could not split " + std::to_string(n) + " cavities among " + std::to_string(ranks) +
                      " ranks (status " + std::to_string(status) + ")");
     for (size_t v = 0; v < part.size(); ++v) part[v] = static_cast<int>(metis_part[v]);
+    metis = true;
     p.method = "METIS k-way on the graph of " + std::to_string(whole_count) + " cavities, " +
                std::to_string(g.adjacent.size() - g.cavities) + " structural nodes and " + std::to_string(g.edges) +
                " links (springs, cavity to master node)";
@@ -149,6 +152,16 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
     p.owner[cavity] = part[cavity];
     p.rank_weight[static_cast<size_t>(part[cavity])] += weight[cavity];
   }
+  // The structural nodes: METIS's part, or without it the rank of a whole cavity they carry (else 0).
+  if (!metis)
+    for (size_t v = g.cavities; v < part.size(); ++v) part[v] = 0;
+  for (int c = n - 1; c >= 0 && !metis; --c) {  // the first cavity on a node wins
+    const auto master = g.vertex_of_node.find(model.cavities[static_cast<size_t>(c)].master_node);
+    if (master != g.vertex_of_node.end() && p.owner[static_cast<size_t>(c)] != kSplitCavity)
+      part[static_cast<size_t>(master->second)] = p.owner[static_cast<size_t>(c)];
+  }
+  if (ranks > 1 && g.vertex_of_node.size() >= kSplitStructureFrom)
+    for (const auto& [id, vertex] : g.vertex_of_node) p.node_owner[id] = part[static_cast<size_t>(vertex)];
   for (size_t v = 0; v < g.adjacent.size(); ++v)
     for (const auto& [other, links] : g.adjacent[v])
       if (static_cast<size_t>(other) > v && part[v] >= 0 && part[static_cast<size_t>(other)] >= 0 &&

@@ -5,6 +5,7 @@
 // are the springs and each cavity's tie to its master node, so that cavities close in the
 // structure tend to share a rank. The structure itself is stepped on every rank today
 // (solver/rank_link.h), so a cut link costs no message; it will once the structure is split too.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,17 @@ namespace pdamp {
 /// one per rank; 2 equal cavities on 3 ranks (1.5x) are.
 constexpr double kSplitShares = 1.25;
 
+/// The structure is split among the ranks (each computes its nodes' forces and shares their
+/// accelerations, one more collective a step) from this many structural nodes on: computing a node
+/// costs about 24 ns a step (docs/scaling.md), so below a few hundred nodes the collective's few
+/// microseconds cost more than the work it saves.
+constexpr size_t kSplitStructureFrom = 500;
+
 struct CavityPartition {
-  std::vector<int> owner;           ///< rank of each cavity, in model order, or kSplitCavity
+  std::vector<int> owner;  ///< rank of each cavity, in model order, or kSplitCavity
+  /// The rank computing each structural node's forces, by node id; empty: every rank computes the
+  /// whole structure (fewer than kSplitStructureFrom nodes, or one rank).
+  std::map<int, int> node_owner;
   std::vector<double> rank_weight;  ///< the cavities' weights summed per rank
   long long cut_links = 0;          ///< structural links between cavities on different ranks
   std::string method;               ///< how it was made, for the log

@@ -109,6 +109,30 @@ RankMessages MpiLink::exchange(const RankMessages& to) {
   return from;
 }
 
+RankMessages MpiLink::exchange_known(const RankMessages& to, const std::vector<size_t>& from_bytes) {
+  const size_t n = static_cast<size_t>(ranks());
+  RankMessages from(n);
+  std::vector<MPI_Request> requests;
+  constexpr int kTag = 13;
+  for (size_t r = 0; r < n; ++r) {
+    if (from_bytes[r] == 0) continue;
+    from[r].resize(from_bytes[r]);
+    requests.emplace_back();
+    MPI_Irecv(from[r].data(), byte_count(from[r]), MPI_UNSIGNED_CHAR, static_cast<int>(r), kTag, MPI_COMM_WORLD,
+              &requests.back());
+  }
+  for (size_t r = 0; r < n; ++r) {
+    if (to[r].empty()) continue;
+    requests.emplace_back();
+    MPI_Isend(to[r].data(), byte_count(to[r]), MPI_UNSIGNED_CHAR, static_cast<int>(r), kTag, MPI_COMM_WORLD,
+              &requests.back());
+    traffic_.bytes += static_cast<long long>(to[r].size());
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  ++traffic_.collectives;
+  return from;
+}
+
 RankMessages MpiLink::all_gather(const std::vector<unsigned char>& mine) {
   const size_t n = static_cast<size_t>(ranks());
   int count = byte_count(mine);
@@ -119,6 +143,26 @@ RankMessages MpiLink::all_gather(const std::vector<unsigned char>& mine) {
                  MPI_COMM_WORLD);
   traffic_.collectives += 2;
   traffic_.bytes += static_cast<long long>(mine.size() + sizeof(int));
+  RankMessages from(n);
+  for (size_t r = 0; r < n; ++r) from[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  return from;
+}
+
+RankMessages MpiLink::all_gather_known(const std::vector<unsigned char>& mine, const std::vector<size_t>& sizes) {
+  const size_t n = static_cast<size_t>(ranks());
+  std::vector<int> counts(n, 0), offsets;
+  for (size_t r = 0; r < n; ++r) {
+    if (sizes[r] > static_cast<size_t>(std::numeric_limits<int>::max()))
+      throw RunError("a message between ranks passed 2 GiB");
+    counts[r] = static_cast<int>(sizes[r]);
+  }
+  if (mine.size() != sizes[static_cast<size_t>(rank())])
+    throw RunError("a rank's share of an exchange has the wrong size");
+  std::vector<unsigned char> all(static_cast<size_t>(offsets_of(counts, offsets)));
+  MPI_Allgatherv(mine.data(), byte_count(mine), MPI_UNSIGNED_CHAR, all.data(), counts.data(), offsets.data(),
+                 MPI_UNSIGNED_CHAR, MPI_COMM_WORLD);
+  ++traffic_.collectives;
+  traffic_.bytes += static_cast<long long>(mine.size());
   RankMessages from(n);
   for (size_t r = 0; r < n; ++r) from[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
   return from;
@@ -153,7 +197,11 @@ void MpiLink::end_step(const std::string* failure) {
 void MpiLink::share_cavity_forces(std::vector<Vec3>&, const std::vector<int>&) {}
 std::vector<double> MpiLink::sum_in_rank_order(const std::vector<double>& values) { return values; }
 RankMessages MpiLink::exchange(const RankMessages& to) { return to; }
+RankMessages MpiLink::exchange_known(const RankMessages& to, const std::vector<size_t>&) { return to; }
 RankMessages MpiLink::all_gather(const std::vector<unsigned char>& mine) { return {mine}; }
+RankMessages MpiLink::all_gather_known(const std::vector<unsigned char>& mine, const std::vector<size_t>&) {
+  return {mine};
+}
 std::vector<long long> MpiLink::sum_each(const std::vector<long long>& values) { return values; }
 std::vector<double> MpiLink::max_each(const std::vector<double>& values) { return values; }
 

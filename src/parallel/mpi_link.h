@@ -11,7 +11,8 @@ namespace pdamp {
 
 /// What one rank has sent through the link so far.
 struct LinkTraffic {
-  long long collectives = 0;  ///< collective calls (each one message exchange among all ranks)
+  long long collectives = 0;  ///< collective calls (each one message exchange among all ranks), and
+                              ///< neighbour exchanges (point to point among the ranks concerned)
   long long bytes = 0;        ///< payload this rank contributed
 };
 
@@ -29,7 +30,9 @@ class MpiLink final : public RankLink {
   void share_cavity_forces(std::vector<Vec3>& force, const std::vector<int>& owner) override;
   std::vector<double> sum_in_rank_order(const std::vector<double>& values) override;
   RankMessages exchange(const RankMessages& to) override;
+  RankMessages exchange_known(const RankMessages& to, const std::vector<size_t>& from_bytes) override;
   RankMessages all_gather(const std::vector<unsigned char>& mine) override;
+  RankMessages all_gather_known(const std::vector<unsigned char>& mine, const std::vector<size_t>& sizes) override;
   std::vector<long long> sum_each(const std::vector<long long>& values) override;
   std::vector<double> max_each(const std::vector<double>& values) override;
   const LinkTraffic& traffic() const { return traffic_; }

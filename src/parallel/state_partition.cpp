@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -56,7 +57,7 @@ void pack_lists(std::vector<PairEntry> pairs, std::vector<WallEntry> walls,
 }  // namespace
 
 SolverState part_of_state(const SolverState& whole, const std::vector<int>& owner, int rank, int ranks,
-                          SlabPlacement* placement) {
+                          SlabPlacement* placement, const std::vector<int>& node_owner) {
   SolverState s = replicated(whole);
   const ParticleState& p = whole.particles;
   // Each particle's place in its cavity, and its owner: a split cavity's particles are cut into
@@ -135,13 +136,40 @@ SolverState part_of_state(const SolverState& whole, const std::vector<int>& owne
   if (rank == 0) {
     s.work = whole.work;
     s.particle_external = whole.particle_external;
+  } else if (!node_owner.empty()) {
+    s.structure.dashpot = s.structure.external = 0.0;
   }
   return s;
 }
 
-SolverState whole_state(const std::vector<SolverState>& parts) {
+SolverState whole_state(const std::vector<SolverState>& parts, const std::vector<int>& node_owner) {
   if (parts.empty()) return {};
   SolverState s = replicated(parts[0]);
+  if (!node_owner.empty()) {
+    // Each node from the rank that computes it; the work of loads and dashpots summed.
+    StructureState& t = s.structure;
+    for (size_t k = 0; k < node_owner.size(); ++k) {
+      const size_t r = static_cast<size_t>(node_owner[k]);
+      if (r >= parts.size() || k >= t.u.size())
+        throw RunError("a structural node names rank " + std::to_string(r) + " of " + std::to_string(parts.size()));
+      const StructureState& from = parts[r].structure;
+      StructureState::fields(t, [&](const char* name, auto& field) {
+        using Field = std::decay_t<decltype(field)>;
+        if constexpr (is_vector<Field>::value) {
+          StructureState::fields(from, [&](const char* from_name, const auto& from_field) {
+            using From = std::decay_t<decltype(from_field)>;
+            if constexpr (std::is_same_v<From, Field>)
+              if (std::strcmp(name, from_name) == 0) field.at(k) = from_field.at(k);
+          });
+        }
+      });
+    }
+    t.dashpot = t.external = 0.0;
+    for (const SolverState& part : parts) {
+      t.dashpot += part.structure.dashpot;
+      t.external += part.structure.external;
+    }
+  }
   const size_t cavities = parts[0].cavities.offset.size();
   // The new index of each part's particles: cavity after cavity, each from the part that has it.
   std::vector<std::vector<std::vector<size_t>>> members(parts.size(), std::vector<std::vector<size_t>>(cavities));

@@ -81,9 +81,9 @@ struct SlabGrid {
     first[0] = 0;
     for (int r = 1; r < ranks; ++r) {
       const long long share = count * r / ranks;
-      first[static_cast<size_t>(r)] = std::max(
-          first[static_cast<size_t>(r) - 1],
-          static_cast<long long>(std::lower_bound(before.begin(), before.end(), share) - before.begin()));
+      first[static_cast<size_t>(r)] =
+          std::max(first[static_cast<size_t>(r) - 1],
+                   static_cast<long long>(std::lower_bound(before.begin(), before.end(), share) - before.begin()));
       first[static_cast<size_t>(r)] = std::min(first[static_cast<size_t>(r)], nz);
     }
   }
@@ -118,8 +118,7 @@ CavitySlabs::CavitySlabs(const RankShare& share) {
     if (share.splits(static_cast<int>(c))) slot_of_cavity_[c] = static_cast<int>(split_count_++);
 }
 
-void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& lists, ContactStore& store,
-                       double cell) {
+void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& lists, ContactStore& store, double cell) {
   const size_t n = p.size(), ranks = static_cast<size_t>(ranks_);
   auto split_slot = [&](size_t k) { return slot_of_cavity_[static_cast<size_t>(p.cavity[k])]; };
   auto own_split = [&](size_t k) { return split_slot(k) >= 0 && !at.ghost[k]; };
@@ -336,11 +335,13 @@ void CavitySlabs::refresh(ParticleState& p) {
       put(out[r], p.v[static_cast<size_t>(k)]);
       put(out[r], p.omega[static_cast<size_t>(k)]);
     }
-  const RankMessages in = link_->exchange(out);
+  std::vector<size_t> expected(ranks);
+  for (size_t r = 0; r < ranks; ++r) expected[r] = receive_[r].size() * 9 * sizeof(double);
+  const RankMessages in = link_->exchange_known(out, expected);
   for (size_t r = 0; r < ranks; ++r) {
     if (in[r].size() != receive_[r].size() * 9 * sizeof(double))
-      throw RunError("rank " + std::to_string(r) + " sent " + std::to_string(in[r].size()) +
-                     " bytes of ghosts where " + std::to_string(receive_[r].size()) + " ghosts were expected");
+      throw RunError("rank " + std::to_string(r) + " sent " + std::to_string(in[r].size()) + " bytes of ghosts where " +
+                     std::to_string(receive_[r].size()) + " ghosts were expected");
     Message m{in[r]};
     for (int k : receive_[r]) {
       p.x[static_cast<size_t>(k)] = m.take_vec();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "core/error.h"
@@ -98,6 +99,7 @@ ExplicitSolver::ExplicitSolver(const Model& model, const TimeStepChoice& step, c
   const size_t all = model.particles.size();
   skin_ = model.controls.skin > 0.0 ? model.controls.skin : (all > 0 ? 0.3 * d_sum / static_cast<double>(all) : 0.0);
 
+  share_structure();
   walls_ = build_walls(model, materials_.ids);
   for (const WallPrimitive& w : walls_) has_facets_ = has_facets_ || w.kind == WallKind::Triangle;
   for (const Cavity& c : model.cavities) cavity_master_.push_back(structure_.index_of(c.master_node));
@@ -160,6 +162,40 @@ void ExplicitSolver::update_cavities() {
     const StructuralNode& node = structure_.nodes[static_cast<size_t>(cavity_master_[c])];
     cavity_offset_[c] = node.u;
     cavity_velocity_[c] = node.v_half;
+  }
+}
+
+void ExplicitSolver::share_structure() {
+  if (!structure_split()) {
+    structure_.compute_only({});
+    return;
+  }
+  if (share_.node_owner.size() != structure_.nodes.size())
+    throw RunError("the ranks' split of the structure names " + std::to_string(share_.node_owner.size()) +
+                   " nodes, the structure has " + std::to_string(structure_.nodes.size()));
+  std::vector<std::uint8_t> mine(structure_.nodes.size());
+  for (size_t k = 0; k < mine.size(); ++k) mine[k] = share_.node_owner[k] == share_.rank ? 1 : 0;
+  structure_.compute_only(std::move(mine));
+}
+
+void ExplicitSolver::share_node_accelerations() {
+  std::vector<unsigned char> mine;
+  auto put = [&mine](const Vec3& v) {
+    const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+    mine.insert(mine.end(), b, b + sizeof(Vec3));
+  };
+  for (size_t k = 0; k < structure_.nodes.size(); ++k)
+    if (share_.node_owner[k] == share_.rank) put(structure_.nodes[k].accel);
+  std::vector<size_t> sizes(static_cast<size_t>(share_.link->ranks()), 0);
+  for (const int r : share_.node_owner) sizes.at(static_cast<size_t>(r)) += sizeof(Vec3);
+  const RankMessages all = share_.link->all_gather_known(mine, sizes);
+  std::vector<size_t> at(all.size(), 0);
+  for (size_t k = 0; k < structure_.nodes.size(); ++k) {
+    const size_t r = static_cast<size_t>(share_.node_owner[k]);
+    if (r >= all.size() || at[r] + sizeof(Vec3) > all[r].size())
+      throw RunError("rank " + std::to_string(r) + " sent fewer node accelerations than it computes");
+    std::memcpy(structure_.nodes[k].accel.data(), all[r].data() + at[r], sizeof(Vec3));
+    at[r] += sizeof(Vec3);
   }
 }
 
@@ -295,6 +331,7 @@ void ExplicitSolver::compute_forces(double dt_for_work) {
     const int k = particle_index(node);
     if (k >= 0) applied[static_cast<size_t>(k)][dof] += f;
   });
+  if (structure_split()) share_node_accelerations();
   if (particle_loads_) {
     for (size_t k = 0; k < n; ++k) {
       p.force[k] += applied[k];
@@ -424,6 +461,8 @@ enum ParticleSum {
   kWorkPwNormal,
   kWorkPwTangential,
   kParticleExternal,
+  kStructureExternal,  // the work of loads and dashpots on the nodes a rank computes
+  kStructureDashpot,
   kParticleSums
 };
 
@@ -453,6 +492,10 @@ EnergyLedger ExplicitSolver::energy() const {
   sums[kWorkPwNormal] = work_.pw_normal;
   sums[kWorkPwTangential] = work_.pw_tangential;
   sums[kParticleExternal] = particle_external_;
+  // A structure every rank computes whole is rank 0's alone in the sum; a split one is every rank's.
+  const bool structure_here = structure_split() || share_.rank == 0;
+  sums[kStructureExternal] = structure_here ? structure_.energy().external : 0.0;
+  sums[kStructureDashpot] = structure_here ? structure_.energy().dashpot : 0.0;
   if (share_.link) sums = share_.link->sum_in_rank_order(sums);
 
   EnergyLedger e;
@@ -463,8 +506,8 @@ EnergyLedger ExplicitSolver::energy() const {
   const double pp_n = sums[kHeldPpNormal], pp_t = sums[kHeldPpTangential];
   const double pw_n = sums[kHeldPwNormal], pw_t = sums[kHeldPwTangential];
   e.pe_contact = pp_n + pp_t + pw_n + pw_t;
-  e.w_external = structure_.energy().external + sums[kParticleExternal];
-  e.e_dashpot = structure_.energy().dashpot;
+  e.w_external = sums[kStructureExternal] + sums[kParticleExternal];
+  e.e_dashpot = sums[kStructureDashpot];
   e.e_pp_normal = sums[kWorkPpNormal] - pp_n;
   e.e_pp_friction = sums[kWorkPpTangential] - pp_t;
   e.e_pw_normal = sums[kWorkPwNormal] - pw_n;

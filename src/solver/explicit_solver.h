@@ -108,6 +108,8 @@ class ExplicitSolver final : public RunView {
   /// The split cavities' ghosts refreshed on this rank each step, and the particles it sends for
   /// others' (0 without split cavities).
   size_t ghosts() const { return slabs_.ghosts(); }
+  /// The particles this rank owns (its ghosts aside).
+  size_t own_particles() const { return index_of_node_.size(); }
   size_t ghosts_sent() const { return slabs_.sent_per_step(); }
   /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
   std::vector<long long> entries_per_cavity() const;
@@ -136,6 +138,11 @@ class ExplicitSolver final : public RunView {
   bool ghost(size_t k) const { return !placement_.ghost.empty() && placement_.ghost[k] != 0; }
   /// After the particles were reordered or restored: the node index and the contact pass's mask.
   void index_particles();
+  /// The structural nodes whose forces this rank computes (RankShare::node_owner).
+  void share_structure();
+  /// Collective when the structure is split: every node's acceleration from the rank computing it.
+  void share_node_accelerations();
+  bool structure_split() const { return share_.link && !share_.node_owner.empty(); }
 
   const Model* model_;
   RankShare share_;

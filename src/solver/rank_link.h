@@ -1,7 +1,8 @@
 #pragma once
 // One run over several ranks (processes): each rank holds whole cavities, their particles and
-// their contacts, and a slab of each cavity too big for one rank (solver/cavity_slabs.h); every
-// rank holds the whole structure and steps it from the same forces. The
+// their contacts, and a slab of each cavity too big for one rank (solver/cavity_slabs.h). Every
+// rank holds the whole structure and drifts and kicks all of it; each computes the forces of its
+// own nodes and shares their accelerations, so all step it from the same ones. The
 // solver meets the other ranks at fixed points of its step through a RankLink, and nowhere else;
 // the link's implementation (MPI) lives above the solver. A serial run has no link.
 //
@@ -42,17 +43,26 @@ class RankLink {
   /// Collective: every rank's message to every other (entry r of `to`: for rank r, this rank's own
   /// included); returns what each rank sent this one.
   virtual RankMessages exchange(const RankMessages& to) = 0;
+  /// As exchange, when each side knows the sizes: `from_bytes[r]` bytes come from rank r. Only the
+  /// ranks that send or receive something meet (point to point), not all of them.
+  virtual RankMessages exchange_known(const RankMessages& to, const std::vector<size_t>& from_bytes) = 0;
   /// Collective: every rank's bytes, in rank order, on every rank.
   virtual RankMessages all_gather(const std::vector<unsigned char>& mine) = 0;
+  /// As all_gather, when every rank knows every rank's size (`sizes[r]` bytes from rank r): one
+  /// collective instead of two.
+  virtual RankMessages all_gather_known(const std::vector<unsigned char>& mine, const std::vector<size_t>& sizes) = 0;
   /// Collective: the element-wise sum and largest of every rank's values.
   virtual std::vector<long long> sum_each(const std::vector<long long>& values) = 0;
   virtual std::vector<double> max_each(const std::vector<double>& values) = 0;
 };
 
-/// Which cavities a rank's solver holds, and its link to the others.
+/// Which cavities a rank's solver holds, which structural nodes it computes, and its link to the others.
 struct RankShare {
   RankLink* link = nullptr;       ///< null: a serial run, which holds everything
   std::vector<int> cavity_owner;  ///< the rank holding each cavity (model order), or kSplitCavity; empty: all here
+  /// The rank that computes each structural node's forces (the structure's node order); empty:
+  /// every rank computes every node.
+  std::vector<int> node_owner;
   int rank = 0;
 
   bool holds(int cavity) const {

@@ -140,6 +140,7 @@ void ExplicitSolver::restore_state(const SolverState& s, const SlabPlacement& pl
 
 void ExplicitSolver::take_cavities(RankShare share, const SolverState& part, const SlabPlacement& placement) {
   share_ = std::move(share);
+  share_structure();
   slabs_ = CavitySlabs(share_);
   context_.reaction_log = slabs_.active() ? &reaction_log_ : nullptr;
   particles_.resize(part.particles.size());  // restore_state checks the part against this count

@@ -106,6 +106,7 @@ void Structure::finish_forces(double t, double dt, double work_dt, const std::ve
   dashpot.assign(nodes.size(), Vec3::Zero());
   for (size_t k = 0; k < nodes.size(); ++k) predicted[k] = nodes[k].v_half + 0.5 * dt * nodes[k].accel;
   for (const SpringRef& r : springs_) {
+    if (!computes(static_cast<size_t>(r.a)) && (r.b < 0 || !computes(static_cast<size_t>(r.b)))) continue;
     const int d = r.spring->dof - 1;
     const StructuralNode& a = nodes[static_cast<size_t>(r.a)];
     const double stretch = a.u[d] - (r.b >= 0 ? nodes[static_cast<size_t>(r.b)].u[d] : 0.0);
@@ -123,6 +124,7 @@ void Structure::finish_forces(double t, double dt, double work_dt, const std::ve
   for (size_t k = 0; k < nodes.size(); ++k) {
     StructuralNode& s = nodes[k];
     s.reaction = reaction[k];
+    if (!computes(k)) continue;  // its rank computes it
     Vec3 body = Vec3::Zero();
     if (s.mass > 0.0) body = s.mass * (body_->acceleration(s.x0 + s.u) + body_->coriolis(predicted[k]));
     const Vec3 applied =

@@ -3,6 +3,7 @@
 // and prescribed degrees of freedom, node loads, body loads and the particles' reactions on the
 // cavities they carry. Integrated with the same velocity Verlet step as the particles.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/vec3.h"
@@ -48,7 +49,8 @@ class Structure {
 
   /// First half of the step: half kick and drift, prescribed DOFs placed at time t + dt.
   void begin_step(double t, double dt);
-  /// Forces at the new time t (after begin_step), with `reaction[k]` the particles' force on node k.
+  /// Forces at the new time t (after begin_step), with `reaction[k]` the particles' force on node k;
+  /// the work of the loads and dashpots (energy()) is that of the nodes computed here.
   /// `particle_force(node_id, dof, f)` receives node loads that act on particle nodes. `work_dt` is
   /// the step over which the work of this step's forces is charged: dt, or 0 for the forces at t = 0.
   template <typename ParticleForce>
@@ -60,6 +62,12 @@ class Structure {
   }
   /// Second half kick.
   void end_step(double dt);
+
+  /// A run over ranks with the structure split: this rank computes the forces of the nodes marked
+  /// 1 only (empty: all), and the others' accelerations come from their ranks (set_accel). Every
+  /// rank still drifts and kicks every node, from the same accelerations: the same bits.
+  void compute_only(std::vector<std::uint8_t> mask) { computed_ = std::move(mask); }
+  bool computes(size_t k) const { return computed_.empty() || computed_[k] != 0; }
 
   double kinetic_energy() const;
   double spring_energy() const;
@@ -91,6 +99,7 @@ class Structure {
   };
   std::vector<SpringRef> springs_;
   StructureEnergy energy_;
+  std::vector<std::uint8_t> computed_;
 };
 
 }  // namespace pdamp

@@ -2,7 +2,7 @@
 # One run over MPI ranks against the serial run (issue 13; docs/scaling.md), run by ctest when pdamp
 # is built with MPI:
 #
-#   tests/mpi/test_ranks.sh PDAMP CASE     CASE: cavities, restart, single_cavity, failure
+#   tests/mpi/test_ranks.sh PDAMP CASE     CASE: cavities, restart, single_cavity, structure, failure
 #
 # cavities       the 16-cavity deck serially and at 2, 3 and 4 ranks: history.csv and the frames
 #                byte-identical, energy.csv within 1e-12 of the ledger's largest value; at 3 ranks
@@ -15,6 +15,10 @@
 #                ranks: history.csv and the bed's frames byte-identical, energy.csv within 1e-12;
 #                the damper at 2 ranks of 2 threads; the bed's restart files written under 2
 #                ranks continued serially and under 3, and a serial one under 2
+# structure      1 000 cavities of 4 spheres on one frame: 1 001 structural nodes, split among the
+#                ranks (each computes its nodes, all share the accelerations), at 2 and 3 ranks:
+#                history.csv identical, energy.csv within 1e-12; a restart written under 3 ranks
+#                continued under 2
 # failure        a particle that escapes on one rank, and a bad deck: every rank stops, the
 #                message is printed once, exit status 1 and 2
 set -euo pipefail
@@ -134,6 +138,23 @@ case "$case_name" in
     done
     echo "one-cavity decks split in space: identical at 2 and 3 ranks, with threads, and restarted across rank counts"
     ;;
+  structure)
+    deck=$work/many.k
+    "$root/scripts/many_cavities_deck.sh" 1000 4 20000 |
+      sed -e 's/^\*END$/*DATABASE_HISTORY_NODE\n1, 2, 500, 1001\n*DATABASE_NODOUT\n2.0e-5\n*DATABASE_RESTART\n1.0e-3\n*END/' \
+        -e '/^\*DATABASE_GLSTAT$/{n;s/.*/2.0e-5/}' > "$deck"
+    "$pdamp" run "$deck" -o "$work/s1" > /dev/null
+    for ranks in 2 3; do
+      mpi $ranks run "$deck" -o "$work/s$ranks" > /dev/null
+      grep -q "structural nodes whose forces each rank computes" "$work/s$ranks/pdamp.log" ||
+        fail "$ranks ranks: the structure was not split"
+      same "$work/s1/history.csv" "$work/s$ranks/history.csv" "1 001-node structure's history at $ranks ranks"
+      energies_agree "$work/s1/energy.csv" "$work/s$ranks/energy.csv"
+    done
+    mpi 2 run --restart "$work/s3/restart_000001.h5" "$deck" -o "$work/s3_then_2" > /dev/null
+    continues "$work/s1/history.csv" "$work/s3_then_2/history.csv" 1.0e-3 "history of the restart from 3 ranks to 2"
+    echo "a split structure: identical at 2 and 3 ranks, restarted from 3 to 2"
+    ;;
   failure)
     # A sphere of the last cavity (not rank 0's) thrown at 1 km/s leaves its box.
     sed 's/^\*END$/*INITIAL_VELOCITY_NODE\n2512, 0, 0, 1000.0\n*END/' "$cavities" > "$work/thrown.k"
@@ -152,7 +173,7 @@ case "$case_name" in
     echo "failures stop every rank, printed once: $(cat "$work/escape.err")"
     ;;
   *)
-    echo "usage: tests/mpi/test_ranks.sh PDAMP cavities|restart|single_cavity|failure" >&2
+    echo "usage: tests/mpi/test_ranks.sh PDAMP cavities|restart|single_cavity|structure|failure" >&2
     exit 2
     ;;
 esac
