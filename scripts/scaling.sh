@@ -6,7 +6,9 @@
 #
 # strong: N_PER spheres per cavity fixed (1 600 spheres in all), 1 .. MAX_RANKS ranks
 # weak:   16 cavities of 100 spheres per rank (a deck of 16 x ranks cavities, written by awk)
-# many:   1 000 cavities of 4 spheres: the structure (1 001 nodes), stepped on every rank, dominates
+# many:   1 000 cavities of 4 spheres: the structure (1 001 nodes, split among the ranks) weighs
+# one:    one cavity of 10 000 spheres settling (input_decks/bench/w1_settle_N10000.k, 20 000
+#         steps), split in space over the ranks
 # Each run prints its wall time (pdamp's own, from the deck's start to its end), the step count,
 # particle-steps per second, and the link's collectives and bytes per step from pdamp.log; every
 # run's history.csv is compared with the 1-rank run's (identical, or the script says so).
@@ -22,7 +24,7 @@ trap 'rm -rf "$work"' EXIT
 run() {  # run LABEL RANKS N_PER T_END
   local label=$1 ranks=$2 per=$3 t_end=$4 out=$work/$1_$2
   local cmd=("$pdamp" run "$deck" -D N_PER="$per" -D T_END="$t_end" -o "$out")
-  [ "$label" != strong ] && cmd=("$pdamp" run "$deck" -o "$out")
+  [ "$label" != strong ] && cmd=("$pdamp" run "$deck" ${deck_args:-} -o "$out")
   [ "$ranks" -gt 1 ] && cmd=(env OMPI_MCA_btl_vader_single_copy_mechanism=none mpirun --allow-run-as-root
     --oversubscribe -np "$ranks" "${cmd[@]}")
   local line
@@ -40,6 +42,10 @@ run() {  # run LABEL RANKS N_PER T_END
   local spheres=$((16 * per))
   [ "$label" = weak ] && spheres=$((1600 * ranks))
   [ "$label" = many ] && spheres=4000
+  [ "$label" = one ] && spheres=10000
+  local slabs
+  slabs=$(grep -o "[0-9]* own particles, [0-9]* ghosts.*per step; slab imbalance [0-9.]*" "$out/pdamp.log" || true)
+  [ -n "$slabs" ] && same="rank 0: $slabs"
   awk -v l="$label" -v r="$ranks" -v n="$spheres" -v s="$steps" -v w="$seconds" -v c="$comm" -v m="$same" \
     'BEGIN { printf "%-6s ranks %d  spheres %5d  steps %7d  wall %8.2f s  %6.2f M particle-steps/s  %s; %s\n",
                     l, r, n, s, w, n * s / w / 1e6, c, m }'
@@ -54,4 +60,7 @@ done
 scripts/many_cavities_deck.sh 1000 4 20000 > "$work/many.k"
 for ranks in $(seq 1 "$max"); do
   deck=$work/many.k run many "$ranks" 0 0
+done
+for ranks in $(seq 1 "$max"); do
+  deck=$(pwd)/input_decks/bench/w1_settle_N10000.k deck_args="-D NSTEPS=20000" run one "$ranks" 0 0
 done

@@ -190,7 +190,9 @@ void log_traffic(RunLog& log, const RunRanks& ranks, const ExplicitSolver& solve
   if (solver.ghosts() > 0 || solver.ghosts_sent() > 0)
     log.line("Split cavities (rank 0, at the last list build): " + std::to_string(solver.own_particles()) +
              " own particles, " + std::to_string(solver.ghosts()) + " ghosts refreshed and " +
-             std::to_string(solver.ghosts_sent()) + " particles sent to other ranks each step");
+             std::to_string(solver.ghosts_sent()) + " particles sent to other ranks each step; slab imbalance " +
+             format_significant(solver.slabs().slab_imbalance()) + " (the worst at any list build " +
+             format_significant(solver.slabs().worst_slab_imbalance()) + ")");
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.

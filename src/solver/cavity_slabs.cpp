@@ -155,10 +155,21 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
       ++layers[layer_at[s] + static_cast<size_t>(slabs[s].grid.layer_of(p.x[k]))];
     }
   layers = link_->sum_each(layers);
-  for (size_t s = 0; s < split_count_; ++s)
-    slabs[s].cut({layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s]),
-                  layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s + 1])},
-                 ranks_);
+  last_imbalance_ = 1.0;
+  for (size_t s = 0; s < split_count_; ++s) {
+    SlabGrid& g = slabs[s];
+    g.cut({layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s]),
+           layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s + 1])},
+          ranks_);
+    long long heaviest = 0;
+    for (size_t r = 0; r < ranks; ++r)
+      heaviest =
+          std::max(heaviest, g.before[static_cast<size_t>(g.first[r + 1])] - g.before[static_cast<size_t>(g.first[r])]);
+    if (g.count > 0)
+      last_imbalance_ =
+          std::max(last_imbalance_, static_cast<double>(heaviest) * ranks_ / static_cast<double>(g.count));
+  }
+  worst_imbalance_ = std::max(worst_imbalance_, last_imbalance_);
 
   // Who owns each particle of a split cavity next, own and ghost alike (a contact's history goes to
   // both its particles' new owners).

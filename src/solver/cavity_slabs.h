@@ -66,6 +66,10 @@ class CavitySlabs {
   /// Ghosts on this rank now and particles it sends each step (for the log and scaling.md).
   size_t ghosts() const;
   size_t sent_per_step() const;
+  /// The heaviest slab's particles over the mean, at the last list build and the worst of all
+  /// builds so far (whole layers cannot cut a cavity exactly); 1 without split cavities.
+  double slab_imbalance() const { return last_imbalance_; }
+  double worst_slab_imbalance() const { return worst_imbalance_; }
 
  private:
   RankLink* link_ = nullptr;
@@ -73,6 +77,7 @@ class CavitySlabs {
   std::vector<int> slot_of_cavity_;  ///< index among the split cavities, or -1 for a whole one
   size_t split_count_ = 0;
   std::vector<std::vector<int>> send_, receive_;  ///< by rank: particle indices, in index order
+  double last_imbalance_ = 1.0, worst_imbalance_ = 1.0;
 };
 
 }  // namespace pdamp

@@ -111,6 +111,7 @@ class ExplicitSolver final : public RunView {
   /// The particles this rank owns (its ghosts aside).
   size_t own_particles() const { return index_of_node_.size(); }
   size_t ghosts_sent() const { return slabs_.sent_per_step(); }
+  const CavitySlabs& slabs() const { return slabs_; }
   /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
   std::vector<long long> entries_per_cavity() const;
   int particle_index(int node_id) const override;

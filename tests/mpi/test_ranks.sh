@@ -19,8 +19,8 @@
 #                ranks (each computes its nodes, all share the accelerations), at 2 and 3 ranks:
 #                history.csv identical, energy.csv within 1e-12; a restart written under 3 ranks
 #                continued under 2
-# failure        a particle that escapes on one rank, and a bad deck: every rank stops, the
-#                message is printed once, exit status 1 and 2
+# failure        a particle that escapes on one rank, one that escapes a split cavity, and a bad
+#                deck: every rank stops, the message is printed once, exit status 1 and 2
 set -euo pipefail
 pdamp=$(realpath "$1")
 case_name=$2
@@ -54,6 +54,15 @@ print(f"energy.csv: {len(a)} rows, largest difference {worst:.3g} = {worst / sca
 sys.exit(0 if worst <= 1e-12 * scale else 1)
 PY
 }
+# Run folder $2 against the serial run's $1: history.csv and every frame byte-identical, energy.csv
+# within 1e-12 ($3 names the case in a failure).
+same_run() {
+  same "$1/history.csv" "$2/history.csv" "$3: history.csv"
+  if [ -d "$1/frames" ]; then
+    for frame in "$1"/frames/*; do same "$frame" "$2/frames/$(basename "$frame")" "$3: frame"; done
+  fi
+  energies_agree "$1/energy.csv" "$2/energy.csv"
+}
 # The rows of history file $2 (a continuation from time $3) are the rows of $1 from $3 on.
 continues() {
   local from
@@ -73,11 +82,7 @@ case "$case_name" in
       mpi $ranks run "$cavities" -D T_END=0.01 -o "$work/ranks$ranks" > "$work/out$ranks"
       [ "$(grep -c 'pdamp: done' "$work/out$ranks")" = 1 ] || fail "$ranks ranks: 'done' printed other than once"
       grep -q "^Ranks: $ranks (MPI)" "$work/ranks$ranks/pdamp.log" || fail "$ranks ranks: the log names no ranks"
-      same "$work/serial/history.csv" "$work/ranks$ranks/history.csv" "history.csv at $ranks ranks"
-      for frame in "$work"/serial/frames/*; do
-        same "$frame" "$work/ranks$ranks/frames/$(basename "$frame")" "frame at $ranks ranks"
-      done
-      energies_agree "$work/serial/energy.csv" "$work/ranks$ranks/energy.csv"
+      same_run "$work/serial" "$work/ranks$ranks" "16 cavities at $ranks ranks"
       # One set of outputs: nothing per rank.
       [ "$(ls "$work/ranks$ranks" | sort | tr '\n' ' ')" = "$(ls "$work/serial" | sort | tr '\n' ' ')" ] ||
         fail "$ranks ranks wrote other files than the serial run"
@@ -114,14 +119,9 @@ case "$case_name" in
     for ranks in 2 3; do
       mpi $ranks run "$bed" -o "$work/bed$ranks" > /dev/null
       grep -q "split in space over all $ranks ranks" "$work/bed$ranks/pdamp.log" || fail "$ranks ranks: the bed was not split"
-      same "$work/bed1/history.csv" "$work/bed$ranks/history.csv" "2 000-sphere bed history at $ranks ranks"
-      for frame in "$work"/bed1/frames/*; do
-        same "$frame" "$work/bed$ranks/frames/$(basename "$frame")" "bed frame at $ranks ranks"
-      done
-      energies_agree "$work/bed1/energy.csv" "$work/bed$ranks/energy.csv"
+      same_run "$work/bed1" "$work/bed$ranks" "2 000-sphere bed at $ranks ranks"
       mpi $ranks run "$damper" "${shaken[@]}" -o "$work/d$ranks" > /dev/null
-      same "$work/d1/history.csv" "$work/d$ranks/history.csv" "64-sphere damper history at $ranks ranks"
-      energies_agree "$work/d1/energy.csv" "$work/d$ranks/energy.csv"
+      same_run "$work/d1" "$work/d$ranks" "64-sphere damper at $ranks ranks"
       mpi $ranks run "$settled" -D NSTEPS=40000 -o "$work/settled$ranks" > /dev/null
       energies_agree "$work/settled1/energy.csv" "$work/settled$ranks/energy.csv"
     done
@@ -148,8 +148,7 @@ case "$case_name" in
       mpi $ranks run "$deck" -o "$work/s$ranks" > /dev/null
       grep -q "structural nodes whose forces each rank computes" "$work/s$ranks/pdamp.log" ||
         fail "$ranks ranks: the structure was not split"
-      same "$work/s1/history.csv" "$work/s$ranks/history.csv" "1 001-node structure's history at $ranks ranks"
-      energies_agree "$work/s1/energy.csv" "$work/s$ranks/energy.csv"
+      same_run "$work/s1" "$work/s$ranks" "1 001-node structure at $ranks ranks"
     done
     mpi 2 run --restart "$work/s3/restart_000001.h5" "$deck" -o "$work/s3_then_2" > /dev/null
     continues "$work/s1/history.csv" "$work/s3_then_2/history.csv" 1.0e-3 "history of the restart from 3 ranks to 2"
@@ -164,6 +163,15 @@ case "$case_name" in
     [ $status = 1 ] || fail "an escaping particle: exit status $status, not 1"
     [ "$(grep -c 'run failed' "$work/escape.err")" = 1 ] || fail "the failure was printed other than once: $(cat "$work/escape.err")"
     grep -q "Run failed" "$work/escape/pdamp.log" || fail "the log does not say the run failed"
+    # The same in a cavity split over 2 ranks: a sphere of the bed thrown sideways.
+    sed 's/^\*END$/*INITIAL_VELOCITY_NODE\n1500, 1000.0, 0, 0\n*END/' \
+      "$root/input_decks/studies/ranks/settling_bed_2000.k" > "$work/thrown_bed.k"
+    status=0
+    mpi 2 run "$work/thrown_bed.k" -D STEPS=2000 -o "$work/escape_bed" > /dev/null 2> "$work/escape_bed.err" || status=$?
+    [ $status = 1 ] || fail "an escaping particle of a split cavity: exit status $status, not 1"
+    [ "$(grep -c 'run failed' "$work/escape_bed.err")" = 1 ] ||
+      fail "the split cavity's failure was printed other than once: $(cat "$work/escape_bed.err")"
+    grep -q "particle 1500" "$work/escape_bed.err" || fail "the failure does not name particle 1500: $(cat "$work/escape_bed.err")"
     status=0
     printf '*KEYWORD\n*NODE\n1, 0, 0, x\n*END\n' > "$work/bad.k"
     mpi 2 run "$work/bad.k" -o "$work/bad" > "$work/bad.out" 2> "$work/bad.err" || status=$?
