@@ -44,7 +44,7 @@ run() {  # run LABEL RANKS N_PER T_END
   [ "$label" = many ] && spheres=4000
   [ "$label" = one ] && spheres=10000
   local slabs
-  slabs=$(grep -o "[0-9]* own particles, [0-9]* ghosts.*per step; slab imbalance [0-9.]*" "$out/pdamp.log" || true)
+  slabs=$(grep -o "[0-9]* own particles, [0-9]* ghosts.*each step; slab imbalance [0-9.]*" "$out/pdamp.log" || true)
   [ -n "$slabs" ] && same="rank 0: $slabs"
   awk -v l="$label" -v r="$ranks" -v n="$spheres" -v s="$steps" -v w="$seconds" -v c="$comm" -v m="$same" \
     'BEGIN { printf "%-6s ranks %d  spheres %5d  steps %7d  wall %8.2f s  %6.2f M particle-steps/s  %s; %s\n",

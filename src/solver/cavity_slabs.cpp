@@ -71,21 +71,30 @@ struct SlabGrid {
   int owner_of_layer(long long z) const {
     return static_cast<int>(std::upper_bound(first.begin(), first.end(), z) - first.begin()) - 1;
   }
-  /// Slabs of whole layers, each rank's starting where the particles below reach its share.
-  void cut(const std::vector<long long>& layer_count, int ranks) {
+  /// Slabs of whole layers, each rank's starting at the layer boundary nearest to where the work
+  /// below (`layer_work`: particles plus their list entries) reaches its share. Returns the
+  /// heaviest slab's work over the mean.
+  double cut(const long long* layer_count, const long long* layer_work, int ranks) {
     const long long nz = grid.nz;
+    std::vector<long long> done(static_cast<size_t>(nz) + 1, 0);
     before.assign(static_cast<size_t>(nz) + 1, 0);
-    for (long long z = 0; z < nz; ++z)
-      before[static_cast<size_t>(z) + 1] = before[static_cast<size_t>(z)] + layer_count[static_cast<size_t>(z)];
+    for (long long z = 0; z < nz; ++z) {
+      before[static_cast<size_t>(z) + 1] = before[static_cast<size_t>(z)] + layer_count[z];
+      done[static_cast<size_t>(z) + 1] = done[static_cast<size_t>(z)] + layer_work[z];
+    }
+    const long long total = done.back();
     first.assign(static_cast<size_t>(ranks) + 1, nz);
     first[0] = 0;
     for (int r = 1; r < ranks; ++r) {
-      const long long share = count * r / ranks;
-      first[static_cast<size_t>(r)] =
-          std::max(first[static_cast<size_t>(r) - 1],
-                   static_cast<long long>(std::lower_bound(before.begin(), before.end(), share) - before.begin()));
-      first[static_cast<size_t>(r)] = std::min(first[static_cast<size_t>(r)], nz);
+      const long long share = total * r / ranks;
+      long long z = std::lower_bound(done.begin(), done.end(), share) - done.begin();
+      if (z > 0 && share - done[static_cast<size_t>(z) - 1] < done[static_cast<size_t>(z)] - share) --z;
+      first[static_cast<size_t>(r)] = std::clamp(z, first[static_cast<size_t>(r) - 1], nz);
     }
+    long long heaviest = 0;
+    for (size_t r = 0; r < static_cast<size_t>(ranks); ++r)
+      heaviest = std::max(heaviest, done[static_cast<size_t>(first[r + 1])] - done[static_cast<size_t>(first[r])]);
+    return total > 0 ? static_cast<double>(heaviest) * ranks / static_cast<double>(total) : 1.0;
   }
 };
 
@@ -147,28 +156,28 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
                   Vec3(box[6 * s + 3], box[6 * s + 4], box[6 * s + 5]), static_cast<size_t>(g.count), cell);
     layer_at[s + 1] = layer_at[s] + static_cast<size_t>(g.grid.nz);
   }
-  // The particles in each layer, over every rank: the slabs' cuts.
-  std::vector<long long> layers(layer_at.back(), 0);
+  // The particles in each layer and their work (each one plus its list entries: a settled layer
+  // with its floor costs more than a loose one), over every rank: the slabs' cuts.
+  std::vector<long long> work(n, 1);
+  for (const PairEntry& e : lists.pairs) {
+    ++work[static_cast<size_t>(e.i)];
+    ++work[static_cast<size_t>(e.j)];
+  }
+  for (const WallEntry& e : lists.walls) ++work[static_cast<size_t>(e.i)];
+  const size_t all_layers = layer_at.back();
+  std::vector<long long> layers(2 * all_layers, 0);  // the counts, then the work
   for (size_t k = 0; k < n; ++k)
     if (own_split(k)) {
       const size_t s = static_cast<size_t>(split_slot(k));
-      ++layers[layer_at[s] + static_cast<size_t>(slabs[s].grid.layer_of(p.x[k]))];
+      const size_t z = layer_at[s] + static_cast<size_t>(slabs[s].grid.layer_of(p.x[k]));
+      ++layers[z];
+      layers[all_layers + z] += work[k];
     }
   layers = link_->sum_each(layers);
   last_imbalance_ = 1.0;
-  for (size_t s = 0; s < split_count_; ++s) {
-    SlabGrid& g = slabs[s];
-    g.cut({layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s]),
-           layers.begin() + static_cast<std::ptrdiff_t>(layer_at[s + 1])},
-          ranks_);
-    long long heaviest = 0;
-    for (size_t r = 0; r < ranks; ++r)
-      heaviest =
-          std::max(heaviest, g.before[static_cast<size_t>(g.first[r + 1])] - g.before[static_cast<size_t>(g.first[r])]);
-    if (g.count > 0)
-      last_imbalance_ =
-          std::max(last_imbalance_, static_cast<double>(heaviest) * ranks_ / static_cast<double>(g.count));
-  }
+  for (size_t s = 0; s < split_count_; ++s)
+    last_imbalance_ = std::max(
+        last_imbalance_, slabs[s].cut(layers.data() + layer_at[s], layers.data() + all_layers + layer_at[s], ranks_));
   worst_imbalance_ = std::max(worst_imbalance_, last_imbalance_);
 
   // Who owns each particle of a split cavity next, own and ghost alike (a contact's history goes to
@@ -192,7 +201,7 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
     for (size_t q = 0; q < stride; ++q) put(bytes, h[q]);
   };
   for (size_t k = 0; k < n; ++k) {
-    if (!own_split(k)) continue;
+    if (!own_split(k) || next[k] == rank_) continue;  // a particle that stays is not copied
     Outbox& o = out[static_cast<size_t>(next[k])];
     pack_entry(p, k, o.particles);
     put(o.particles, at.key[k]);
@@ -232,10 +241,19 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
   }
   const RankMessages in = link_->exchange(messages);
 
-  // The whole cavities' particles and list entries stay; the split cavities' are those that came in.
+  // The whole cavities' particles and list entries stay, and the own particles that stay in this
+  // slab; the ghosts go; the split cavities' entries are those that came in.
   std::vector<size_t> kept;
-  for (size_t k = 0; k < n; ++k)
-    if (split_slot(k) < 0) kept.push_back(k);
+  std::vector<std::pair<long long, long long>> cell_and_key;  // of each particle kept, then come in
+  for (size_t k = 0; k < n; ++k) {
+    if (split_slot(k) < 0) {
+      kept.push_back(k);
+      cell_and_key.emplace_back(-1, -1);
+    } else if (own_split(k) && next[k] == rank_) {
+      kept.push_back(k);
+      cell_and_key.emplace_back(slabs[static_cast<size_t>(split_slot(k))].grid.cell_of(p.x[k]), at.key[k]);
+    }
+  }
   auto whole_pair = [&](const PairEntry& e) { return split_slot(static_cast<size_t>(e.i)) < 0; };
   auto whole_wall = [&](const WallEntry& e) { return split_slot(static_cast<size_t>(e.i)) < 0; };
   lists.pairs.erase(std::stable_partition(lists.pairs.begin(), lists.pairs.end(), whole_pair), lists.pairs.end());
@@ -243,8 +261,6 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
   p.reorder(kept);
   p.resize(kept.size());
   at.own_all(kept.size(), rank_);
-  const size_t first_new = p.size();
-  std::vector<std::pair<long long, long long>> cell_and_key;  // of each particle that came in
   auto take_history = [&](Message& m) {
     const int slot = store.allocate();
     double* h = store.slot(slot);
@@ -268,26 +284,25 @@ void CavitySlabs::deal(ParticleState& p, SlabPlacement& at, NeighbourLists& list
     }
     m.finish();
   }
-  // Their keys: by cell, then by their last order, after the particles of the layers below.
-  std::vector<size_t> incoming(p.size() - first_new);
-  for (size_t q = 0; q < incoming.size(); ++q) incoming[q] = q;
-  std::sort(incoming.begin(), incoming.end(), [&](size_t a, size_t b) { return cell_and_key[a] < cell_and_key[b]; });
+  // The slabs' particles numbered: by cell, then by their last order, after the particles of the
+  // layers below.
+  std::vector<size_t> slab;
+  for (size_t k = 0; k < p.size(); ++k)
+    if (split_slot(k) >= 0) slab.push_back(k);
+  std::sort(slab.begin(), slab.end(), [&](size_t a, size_t b) { return cell_and_key[a] < cell_and_key[b]; });
   at.holder.resize(p.size(), rank_);
   at.ghost.resize(p.size(), 0);
   at.key.resize(p.size(), -1);
   std::vector<long long> next_key(split_count_);
   for (size_t s = 0; s < split_count_; ++s)
     next_key[s] = slabs[s].before[static_cast<size_t>(slabs[s].first[static_cast<size_t>(rank_)])];
-  for (size_t q : incoming) {
-    const size_t k = first_new + q;
-    at.key[k] = next_key[static_cast<size_t>(split_slot(k))]++;
-  }
+  for (size_t k : slab) at.key[k] = next_key[static_cast<size_t>(split_slot(k))]++;
 
   // The ghosts: this slab's bottom and top layers to the slabs below and above.
   RankMessages ghosts_out(ranks);
   std::vector<long long> ghost_count(ranks, 0);
   std::vector<std::vector<unsigned char>> ghost_bytes(ranks);
-  for (size_t k = first_new; k < p.size(); ++k) {
+  for (size_t k : slab) {
     const SlabGrid& g = slabs[static_cast<size_t>(split_slot(k))];
     const long long z = g.grid.layer_of(p.x[k]);
     const long long bottom = g.first[static_cast<size_t>(rank_)], top = g.first[static_cast<size_t>(rank_) + 1] - 1;
