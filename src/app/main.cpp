@@ -40,9 +40,10 @@ Usage:
                                         the phases big enough to gain on N threads, with the
                                         same bits out for any N; --thread-every-phase threads
                                         every phase whatever its size; under mpirun -np P, one
-                                        run over P ranks (whole cavities per rank, split again
+                                        run over P ranks (whole cavities per rank, placed again
                                         when the heaviest passes --imbalance X times the mean,
-                                        default 1.1), the serial run's trajectories
+                                        default 1.1; a cavity too big for one rank split in
+                                        space over all), the serial run's trajectories
   pdamp check DECK [-D name=value]...   read and validate a deck, print the model summary
   pdamp render OUTDIR [--every K] [--size WxH] [--movie FILE.mp4] [--fps F]
                                         PNG frames of a run's *DATABASE_VTK output in

@@ -1,10 +1,12 @@
 #pragma once
-// Which rank holds which cavity in a run over several ranks. Particles never leave their cavity and
-// cavities meet only through the structure, so whole cavities are the pieces: METIS splits the
-// graph of the cavities (weighted by their work) and the structural nodes (weight 1), whose edges
-// are the springs and each cavity's tie to its master node, so that cavities close in the
-// structure tend to share a rank. The structure itself is stepped on every rank today
-// (solver/rank_link.h), so a cut link costs no message; it will once the structure is split too.
+// Which rank holds which cavity, and computes which structural node, in a run over several ranks.
+// Particles never leave their cavity and cavities meet only through the structure, so whole
+// cavities are the pieces: METIS splits the graph of the cavities (weighted by their work) and the
+// structural nodes (weight 1), whose edges are the springs and each cavity's tie to its master
+// node, so that cavities close in the structure tend to share a rank. A cavity too heavy to be
+// placed whole is split in space over every rank instead (solver/cavity_slabs.h). The nodes' parts
+// say which rank computes each node's forces when the structure is big enough to split; every
+// rank then shares its nodes' accelerations with all (solver/rank_link.h), whatever links are cut.
 #include <map>
 #include <string>
 #include <vector>
