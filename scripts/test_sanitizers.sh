@@ -27,10 +27,11 @@ start=$SECONDS
 rendering='frf of a stepped sweep|ring-down of a linear free decay|^plot: |^plot command: (columns|pdamp frf)|^render: (with no display|--every)'
 # Open MPI leaks about 120 KB between MPI_Init and MPI_Finalize in its own modules (some unloaded
 # before exit, so no suppression can name them): every process started by mpirun runs with leak
-# detection off too, ASan and UBSan still on.
+# detection off too, ASan and UBSan still on, and the split-cavity cases over fewer steps
+# (PDAMP_MPI_TEST_SHORT, tests/mpi/test_ranks.sh).
 no_leak_check="$rendering|^mpi: |^batch: under mpirun"
 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 -E "$no_leak_check"
-ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 \
+PDAMP_MPI_TEST_SHORT=1 ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1500 \
   -R "$no_leak_check"
 echo "sanitizers: suite passed in $((SECONDS - start)) s"
 

@@ -8,7 +8,8 @@ list(FILTER test_sources EXCLUDE REGEX "/unit/viz/")
 add_executable(unit_tests ${test_sources})
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # VTK's XML reader reads the frames back, the HDF5 C API results.h5 (tests/unit/io).
-target_link_libraries(unit_tests PRIVATE pdamp_deck pdamp_io pdamp_parallel pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5
+# METIS: the cut of one cavity measured against METIS on its cell graph (unit/parallel/measure_cavity_cut.cpp).
+target_link_libraries(unit_tests PRIVATE pdamp_deck pdamp_io pdamp_parallel pdamp_post Catch2::Catch2WithMain pdamp_warnings HDF5::HDF5 METIS::METIS
                       VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_definitions(unit_tests PRIVATE
   PDAMP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

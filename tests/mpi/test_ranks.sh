@@ -21,7 +21,11 @@
 #                continued under 2
 # failure        a particle that escapes on one rank, one that escapes a split cavity, and a bad
 #                deck: every rank stops, the message is printed once, exit status 1 and 2
+#
+# PDAMP_MPI_TEST_SHORT=1 (the sanitizer suite, scripts/test_sanitizers.sh) runs the split cases
+# over fewer steps: the same checks, 2-3 times faster.
 set -euo pipefail
+short=${PDAMP_MPI_TEST_SHORT:-0}
 pdamp=$(realpath "$1")
 case_name=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -108,21 +112,30 @@ case "$case_name" in
     ;;
   single_cavity)
     # One cavity each: split in space over every rank (slabs, ghosts, particles changing slab).
-    bed=$root/input_decks/studies/ranks/settling_bed_2000.k
-    "$pdamp" run "$bed" -o "$work/bed1" > /dev/null
+    bed_restart=5.0e-4  # restart files every 5e-4 s: at 0, 5e-4 and 1e-3
+    bed=("$root/input_decks/studies/ranks/settling_bed_2000.k" -D STEPS=20000 -D OUT=$bed_restart)
+    dwell=0.1  # 0.2 s shaken at resonance: 109 list builds
+    settled_steps=40000
+    if [ "$short" = 1 ]; then
+      bed_restart=1.6e-4  # a multiple of the history interval, 2e-5
+      bed=("$root/input_decks/studies/ranks/settling_bed_2000.k" -D STEPS=8000 -D OUT=$bed_restart)
+      dwell=0.03
+      settled_steps=10000
+    fi
+    "$pdamp" run "${bed[@]}" -o "$work/bed1" > /dev/null
     damper=$root/input_decks/paper/figure6c_64_spheres.k
-    shaken=(-D NSTEP=2 -D DWELL=0.1 -D SFS=0.1 -D DTADAPT=1)  # 0.2 s shaken at resonance: 109 list builds
+    shaken=(-D NSTEP=2 -D DWELL=$dwell -D SFS=0.1 -D DTADAPT=1)
     "$pdamp" run "$damper" "${shaken[@]}" -o "$work/d1" > /dev/null
     # A bed that starts settled: its contacts hold energy at t = 0, which the ledger books once.
     settled=$root/input_decks/bench/w1b_settled_N64.k
-    "$pdamp" run "$settled" -D NSTEPS=40000 -o "$work/settled1" > /dev/null
+    "$pdamp" run "$settled" -D NSTEPS=$settled_steps -o "$work/settled1" > /dev/null
     for ranks in 2 3; do
-      mpi $ranks run "$bed" -o "$work/bed$ranks" > /dev/null
+      mpi $ranks run "${bed[@]}" -o "$work/bed$ranks" > /dev/null
       grep -q "split in space over all $ranks ranks" "$work/bed$ranks/pdamp.log" || fail "$ranks ranks: the bed was not split"
       same_run "$work/bed1" "$work/bed$ranks" "2 000-sphere bed at $ranks ranks"
       mpi $ranks run "$damper" "${shaken[@]}" -o "$work/d$ranks" > /dev/null
       same_run "$work/d1" "$work/d$ranks" "64-sphere damper at $ranks ranks"
-      mpi $ranks run "$settled" -D NSTEPS=40000 -o "$work/settled$ranks" > /dev/null
+      mpi $ranks run "$settled" -D NSTEPS=$settled_steps -o "$work/settled$ranks" > /dev/null
       energies_agree "$work/settled1/energy.csv" "$work/settled$ranks/energy.csv"
     done
     # Threads inside the ranks, every phase threaded: the same bits.
@@ -130,18 +143,20 @@ case "$case_name" in
     same "$work/d1/history.csv" "$work/d2t/history.csv" "64-sphere damper history at 2 ranks of 2 threads"
     # Restarts of a split cavity: written under 2 ranks, continued serially and under 3; written
     # serially, continued under 2.
-    "$pdamp" run --restart "$work/bed2/restart_000001.h5" "$bed" -o "$work/bed_2_then_1" > /dev/null
-    mpi 3 run --restart "$work/bed2/restart_000001.h5" "$bed" -o "$work/bed_2_then_3" > /dev/null
-    mpi 2 run --restart "$work/bed1/restart_000001.h5" "$bed" -o "$work/bed_1_then_2" > /dev/null
+    "$pdamp" run --restart "$work/bed2/restart_000001.h5" "${bed[@]}" -o "$work/bed_2_then_1" > /dev/null
+    mpi 3 run --restart "$work/bed2/restart_000001.h5" "${bed[@]}" -o "$work/bed_2_then_3" > /dev/null
+    mpi 2 run --restart "$work/bed1/restart_000001.h5" "${bed[@]}" -o "$work/bed_1_then_2" > /dev/null
     for continued in bed_2_then_1 bed_2_then_3 bed_1_then_2; do
-      continues "$work/bed1/history.csv" "$work/$continued/history.csv" 5.0e-4 "history of $continued"
+      continues "$work/bed1/history.csv" "$work/$continued/history.csv" $bed_restart "history of $continued"
     done
     echo "one-cavity decks split in space: identical at 2 and 3 ranks, with threads, and restarted across rank counts"
     ;;
   structure)
     deck=$work/many.k
-    "$root/scripts/many_cavities_deck.sh" 1000 4 20000 |
-      sed -e 's/^\*END$/*DATABASE_HISTORY_NODE\n1, 2, 500, 1001\n*DATABASE_NODOUT\n2.0e-5\n*DATABASE_RESTART\n1.0e-3\n*END/' \
+    steps=20000 restart=1.0e-3
+    [ "$short" = 1 ] && steps=8000 restart=3.0e-4
+    "$root/scripts/many_cavities_deck.sh" 1000 4 $steps |
+      sed -e "s/^\\*END\$/*DATABASE_HISTORY_NODE\\n1, 2, 500, 1001\\n*DATABASE_NODOUT\\n2.0e-5\\n*DATABASE_RESTART\\n$restart\\n*END/" \
         -e '/^\*DATABASE_GLSTAT$/{n;s/.*/2.0e-5/}' > "$deck"
     "$pdamp" run "$deck" -o "$work/s1" > /dev/null
     for ranks in 2 3; do
@@ -151,7 +166,7 @@ case "$case_name" in
       same_run "$work/s1" "$work/s$ranks" "1 001-node structure at $ranks ranks"
     done
     mpi 2 run --restart "$work/s3/restart_000001.h5" "$deck" -o "$work/s3_then_2" > /dev/null
-    continues "$work/s1/history.csv" "$work/s3_then_2/history.csv" 1.0e-3 "history of the restart from 3 ranks to 2"
+    continues "$work/s1/history.csv" "$work/s3_then_2/history.csv" $restart "history of the restart from 3 ranks to 2"
     echo "a split structure: identical at 2 and 3 ranks, restarted from 3 to 2"
     ;;
   failure)
