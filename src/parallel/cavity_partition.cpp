@@ -141,7 +141,7 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
   }
   if (!split_ids.empty())
     p.method += "; cavity " + split_ids + " split in space over all " + std::to_string(ranks) +
-                " ranks (slabs of whole cell layers, cut by particle count at every list build)";
+                " ranks (slabs of whole cell layers, cut by work at every list build)";
   for (int c = 0; c < n; ++c) {
     const size_t cavity = static_cast<size_t>(c);
     if (p.owner[cavity] == kSplitCavity) {

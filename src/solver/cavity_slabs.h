@@ -1,8 +1,9 @@
 #pragma once
 // A cavity too big for one rank, split in space over every rank (RankShare::splits). Each rank owns
 // a slab of the whole cavity's cell grid (contact/cell_grid.h): whole layers of constant z, cut
-// anew at every list build so that every rank owns about the same number of particles. It keeps
-// copies (ghosts) of the particles of the next layers that are listed with its own.
+// anew at every list build so that every rank has about the same work (particles plus their list
+// entries). It keeps copies (ghosts) of the particles of the next layers that are listed with its
+// own. Why slabs, and how they compare with METIS on the cell graph: docs/scaling.md.
 //
 // The serial run's bits, because a slab of layers is a run of the serial particle order (by cell):
 //  - every rank files its particles in the cells of the grid the serial run would plan (from the

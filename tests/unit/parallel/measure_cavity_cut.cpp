@@ -49,7 +49,8 @@ Cut measure(const std::vector<PairEntry>& pairs, const std::vector<long long>& w
 }  // namespace
 
 TEST_CASE("the cut of one cavity: slabs of cell layers against METIS on the cell graph", "[.measure]") {
-  for (const char* deck : {"/input_decks/bench/w1b_settled_N10000.k", "/input_decks/studies/ranks/settling_bed_2000.k"}) {
+  for (const char* deck :
+       {"/input_decks/bench/w1b_settled_N10000.k", "/input_decks/studies/ranks/settling_bed_2000.k"}) {
     const Model model = read_deck(std::string(PDAMP_SOURCE_DIR) + deck);
     ExplicitSolver solver(model, choose_time_step(model));
     const ParticleState& p = solver.particles();
@@ -79,7 +80,8 @@ TEST_CASE("the cut of one cavity: slabs of cell layers against METIS on the cell
       }
       std::vector<int> slab(n);
       for (size_t k = 0; k < n; ++k)
-        slab[k] = static_cast<int>(std::upper_bound(first.begin(), first.end(), grid.layer_of(p.x[k])) - first.begin()) - 1;
+        slab[k] =
+            static_cast<int>(std::upper_bound(first.begin(), first.end(), grid.layer_of(p.x[k])) - first.begin()) - 1;
       // METIS k-way on the occupied cells.
       std::map<long long, int> vertex;
       for (size_t k = 0; k < n; ++k) vertex.emplace(grid.cell_of(p.x[k]), static_cast<int>(vertex.size()));
@@ -110,10 +112,13 @@ TEST_CASE("the cut of one cavity: slabs of cell layers against METIS on the cell
                                   adjwgt.data(), &k_parts, nullptr, nullptr, options, &cut,
                                   cell_part.data()) == METIS_OK);
       std::vector<int> metis(n);
-      for (size_t k = 0; k < n; ++k) metis[k] = static_cast<int>(cell_part[static_cast<size_t>(vertex[grid.cell_of(p.x[k])])]);
+      for (size_t k = 0; k < n; ++k)
+        metis[k] = static_cast<int>(cell_part[static_cast<size_t>(vertex[grid.cell_of(p.x[k])])]);
       const Cut s = measure(state.lists.pairs, work, slab, parts), m = measure(state.lists.pairs, work, metis, parts);
-      std::printf("  %2d parts: slabs cut %6lld pairs, %6lld ghosts, imbalance %.3f | METIS cut %6lld pairs, %6lld ghosts, imbalance %.3f\n",
-                  parts, s.cut_pairs, s.ghosts, s.imbalance, m.cut_pairs, m.ghosts, m.imbalance);
+      std::printf(
+          "  %2d parts: slabs cut %6lld pairs, %6lld ghosts, imbalance %.3f | METIS cut %6lld pairs, %6lld ghosts, "
+          "imbalance %.3f\n",
+          parts, s.cut_pairs, s.ghosts, s.imbalance, m.cut_pairs, m.ghosts, m.imbalance);
     }
   }
 }
