@@ -1,3 +1,5 @@
+#include <array>
+
 #include "deck/keywords/keyword_families.h"
 
 namespace pdamp {
@@ -12,16 +14,41 @@ FieldSpec dof_field() { return required_int("DOF", between(1, 3), "degree of fre
 
 KeywordSpec node_keyword() {
   KeywordSpec k{"NODE", "nodes: structural (with a mass) and particle-centre nodes", {}, {}, false, nullptr};
-  k.repeat = {
-      CardSpec{{node_id("NID", "node id"), optional_real("X", 0.0, "length", Bounds(), "x coordinate"),
-                optional_real("Y", 0.0, "length", Bounds(), "y coordinate"),
-                optional_real("Z", 0.0, "length", Bounds(), "z coordinate"), ignored_field("TC"), ignored_field("RC")},
-               {8, 16, 16, 16, 8, 8}}};
+  k.repeat = {CardSpec{
+      {node_id("NID", "node id"), optional_real("X", 0.0, "length", Bounds(), "x coordinate"),
+       optional_real("Y", 0.0, "length", Bounds(), "y coordinate"),
+       optional_real("Z", 0.0, "length", Bounds(), "z coordinate"),
+       optional_int("TC", 0, between(0, 7),
+                    "translations held: 0 none, 1 x, 2 y, 3 z, 4 x and y, 5 y and z, 6 z and x, 7 all three"),
+       optional_int("RC", 0, between(0, 7),
+                    "rotations held, coded as TC: 0 and 7 accepted (pdamp's nodes do not rotate), 1-6 refused")},
+      {8, 16, 16, 16, 8, 8}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
       m.claim(IdSpace::Node, c.integer("NID"), c, "NID");
       m.model().nodes.push_back({c.integer("NID"), read_vec3(c, "X", "Y", "Z"), c.where()});
+      // LS-DYNA's constraint codes: the translations a code holds (x, y, z).
+      static constexpr std::array<std::array<bool, 3>, 8> kHeld{{{false, false, false},
+                                                                 {true, false, false},
+                                                                 {false, true, false},
+                                                                 {false, false, true},
+                                                                 {true, true, false},
+                                                                 {false, true, true},
+                                                                 {true, false, true},
+                                                                 {true, true, true}}};
+      const int rc = c.integer("RC");
+      if (rc != 0 && rc != 7)
+        c.fail("RC", "rotations held in part (" + std::to_string(rc) +
+                         ") need nodes that rotate, which pdamp's do not yet: every rotation is held (RC 7) or "
+                         "none is constrained (RC 0)");
+      if (const int tc = c.integer("TC"); tc != 0) {
+        FixedDofs f{c.integer("NID"), {}, c.where()};
+        for (int d = 0; d < 3; ++d)
+          f.fixed[static_cast<size_t>(d)] = kHeld[static_cast<size_t>(tc)][static_cast<size_t>(d)];
+        for (int d = 3; d < 6; ++d) f.fixed[static_cast<size_t>(d)] = rc == 7;
+        m.model().fixed_dofs.push_back(f);
+      }
     }
   };
   return k;
