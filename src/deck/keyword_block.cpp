@@ -42,6 +42,11 @@ class DeckFileReader {
       ++line_number;
       if (!raw.empty() && raw.back() == '\r') raw.pop_back();
       const SourceLocation where{shown, line_number};
+      // A UTF-8 byte order mark (editors on Windows write one) is not part of the first line; a
+      // UTF-16 file would be read as garbage, so it is refused by name.
+      if (line_number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);
+      if (line_number == 1 && (raw.rfind("\xFF\xFE", 0) == 0 || raw.rfind("\xFE\xFF", 0) == 0))
+        throw InputError(where, "", "", "the file is UTF-16 text: save it as UTF-8 or ASCII");
       if (!raw.empty() && raw[0] == '$') continue;
       if (trim(raw).empty()) {
         // A blank line inside a keyword is a card of defaults (LS-DYNA's rule); elsewhere it is nothing.

@@ -45,7 +45,8 @@ TEST_CASE("*NODE TC holds the translations LS-DYNA's code names; RC 7 holds the 
     if (tc == 0) continue;
     const pdamp::FixedDofs& two = m.fixed_dofs[1];
     CHECK(two.node == 2);
-    for (int d = 0; d < 3; ++d) CHECK(two.fixed[static_cast<size_t>(d)] == held[static_cast<size_t>(tc)][static_cast<size_t>(d)]);
+    for (int d = 0; d < 3; ++d)
+      CHECK(two.fixed[static_cast<size_t>(d)] == held[static_cast<size_t>(tc)][static_cast<size_t>(d)]);
     for (int d = 3; d < 6; ++d) CHECK_FALSE(two.fixed[static_cast<size_t>(d)]);
     CHECK(two.where.line == 4);
   }

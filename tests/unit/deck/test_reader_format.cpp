@@ -93,6 +93,24 @@ TEST_CASE("reader: nested includes resolve relative to the including file", "[re
   CHECK(m.node_mass(1) == 2.0);
 }
 
+TEST_CASE("reader: a UTF-8 byte order mark is read past, in the deck and its includes; UTF-16 is refused", "[reader]") {
+  pdamp::test::TempDir dir;
+  const std::string bom = "\xEF\xBB\xBF";
+  const auto main = dir.write("d.k", bom + "*KEYWORD\r\n*INCLUDE\r\nn.k\r\n*CONTROL_TERMINATION\r\n1.0\r\n*END\r\n");
+  dir.write("n.k", bom + "*NODE\n1, 0.0, 0.0, 2.5\n*ELEMENT_MASS\n1, 1, 1.0\n");
+  const pdamp::Model m = read_deck(main);
+  REQUIRE(m.nodes.size() == 1);
+  CHECK(m.nodes[0].position.z() == 2.5);
+  const auto utf16 = dir.write("w.k", std::string("\xFF\xFE*\0K\0", 6));
+  try {
+    read_deck(utf16);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 1);
+    CHECK_THAT(e.message(), Catch::Contains("UTF-16"));
+  }
+}
+
 TEST_CASE("reader: keywords are case-insensitive and a keyword line may carry trailing text", "[reader]") {
   pdamp::test::TempDir dir;
   const auto path = dir.write("d.k", "*KEYWORD 100m\n*control_Termination\n1.0\n*Node\n1\n*element_mass\n1,1,1\n");
