@@ -57,6 +57,23 @@ std::optional<double> parse_real(std::string_view text) {
   return value;
 }
 
+std::optional<double> parse_real_letterless_exponent(std::string_view text) {
+  const std::string s = trim(text);
+  // The exponent's sign: the last + or - that is not the leading sign.
+  const size_t sign = s.find_last_of("+-");
+  if (sign == std::string::npos || sign == 0 || sign + 1 == s.size()) return std::nullopt;
+  const std::string mantissa = s.substr(0, sign), exponent = s.substr(sign + 1);
+  if (mantissa.find('.') == std::string::npos) return std::nullopt;
+  for (size_t k = 0; k < mantissa.size(); ++k) {
+    const char c = mantissa[k];
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || (k == 0 && (c == '+' || c == '-'))))
+      return std::nullopt;
+  }
+  for (char c : exponent)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+  return parse_real(mantissa + "e" + s.substr(sign));
+}
+
 int edit_distance(std::string_view a, std::string_view b) {
   std::vector<int> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);

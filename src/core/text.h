@@ -20,6 +20,10 @@ bool iequals(std::string_view a, std::string_view b);
 
 /// Parses the whole of `text` as a real number; accepts Fortran `D` exponents (1.0D3).
 std::optional<double> parse_real(std::string_view text);
+/// A real in Fortran's exponent form without its letter, as fixed-format decks may hold it:
+/// `1.5-3` is 1.5e-3, `6.32+4` is 6.32e4. The mantissa must have its decimal point (`1-3` is not
+/// read as a number). Anything else: nullopt.
+std::optional<double> parse_real_letterless_exponent(std::string_view text);
 
 /// Edit distance, for "did you mean" suggestions.
 int edit_distance(std::string_view a, std::string_view b);

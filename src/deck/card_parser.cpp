@@ -93,7 +93,9 @@ FieldValue convert(const std::string& raw, const FieldSpec& field, const DeckLin
     value.number = parameters.value(raw.substr(negative ? 2 : 1), line.where, keyword, field.name);
     if (negative) value.number = -value.number;
   } else {
-    const auto number = parse_real(raw);
+    auto number = parse_real(raw);
+    // A fixed-format field may hold Fortran's exponent without its letter (1.5-3), as LS-DYNA reads it.
+    if (!number && line.text.find(',') == std::string::npos) number = parse_real_letterless_exponent(raw);
     if (!number) {
       throw InputError(line.where, keyword, field.name,
                        "'" + raw + "' is not a number" +

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "deck/card_parser.h"
 #include "deck/deck_reader.h"
 #include "deck/keyword_block.h"
@@ -108,6 +109,31 @@ TEST_CASE("reader: a UTF-8 byte order mark is read past, in the deck and its inc
   } catch (const InputError& e) {
     CHECK(e.where().line == 1);
     CHECK_THAT(e.message(), Catch::Contains("UTF-16"));
+  }
+}
+
+TEST_CASE("reader: Fortran exponents without their letter in fixed fields (1.5-3), refused in free format",
+          "[reader]") {
+  CHECK(pdamp::parse_real_letterless_exponent("1.5-3") == 1.5e-3);
+  CHECK(pdamp::parse_real_letterless_exponent(" 6.32+4 ") == 6.32e4);
+  CHECK(pdamp::parse_real_letterless_exponent("-.5-1") == -0.05);
+  for (const char* bad : {"1-3", "1.5-", "1.5-3.0", "-1.5", "1.5e-3", "a.5-3", "1.5--3"})
+    CHECK_FALSE(pdamp::parse_real_letterless_exponent(bad));
+  pdamp::test::TempDir dir;
+  // *NODE in LS-PrePost's fixed columns: 8, 16, 16, 16.
+  const auto fixed = dir.write("f.k",
+                               "*KEYWORD\n*NODE\n       1          1.5-3         -6.32+4             0.0\n"
+                               "*ELEMENT_MASS\n1, 1, 1.0\n*CONTROL_TERMINATION\n1.0\n*END\n");
+  const pdamp::Model m = read_deck(fixed);
+  CHECK(m.nodes[0].position.x() == 1.5e-3);
+  CHECK(m.nodes[0].position.y() == -6.32e4);
+  const auto free = dir.write("c.k", "*KEYWORD\n*NODE\n1, 1.5-3, 0.0, 0.0\n*END\n");
+  try {
+    read_deck(free);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "X");
+    CHECK_THAT(e.message(), Catch::Contains("not a number"));
   }
 }
 
