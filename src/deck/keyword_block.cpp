@@ -37,7 +37,8 @@ class DeckFileReader {
         throw InputError(include_where, "INCLUDE", "FILENAME", "required, but no file name follows *INCLUDE");
       in_include = false;
     };
-    bool in_block = false;  // a keyword of this file is open and takes data lines
+    bool in_block = false;    // a keyword of this file is open and takes data lines
+    bool in_comment = false;  // *COMMENT: its lines, up to the next keyword, are notes
     while (std::getline(in, raw)) {
       ++line_number;
       if (!raw.empty() && raw.back() == '\r') raw.pop_back();
@@ -55,6 +56,7 @@ class DeckFileReader {
       }
 
       if (raw[0] == '*') {
+        in_comment = false;
         const std::string head = trim(raw.substr(1));
         const std::string name = to_upper(head.substr(0, head.find_first_of(" \t")));
         if (name.empty()) throw InputError(where, "", "", "a '*' with no keyword name");
@@ -64,7 +66,11 @@ class DeckFileReader {
           throw InputError(where, name, "", "the deck must start with *KEYWORD");
         seen_any_keyword = true;
         if (name == "KEYWORD") continue;  // also allowed at the top of an included file
-        if (name == "END") break;         // text after *END is ignored (in an include: the rest of that file)
+        if (name == "COMMENT") {
+          in_comment = true;
+          continue;
+        }
+        if (name == "END") break;  // text after *END is ignored (in an include: the rest of that file)
         if (name == "INCLUDE") {
           in_include = true;
           include_named = false;
@@ -76,6 +82,7 @@ class DeckFileReader {
         continue;
       }
 
+      if (in_comment) continue;
       if (in_include) {
         include_named = true;
         include(trim(raw), where, path);

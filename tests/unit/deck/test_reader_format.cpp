@@ -137,6 +137,18 @@ TEST_CASE("reader: Fortran exponents without their letter in fixed fields (1.5-3
   }
 }
 
+TEST_CASE("reader: *COMMENT skips its lines up to the next keyword", "[reader]") {
+  pdamp::test::TempDir dir;
+  const auto path = dir.write("d.k",
+                              "*KEYWORD\n*COMMENT\nexported by a script, 2026\n1, 2, 3\n\n*NODE\n1, 0.0, 0.0, 4.0\n"
+                              "*comment\n  NODE 2 would be here: a note\n*ELEMENT_MASS\n1, 1, 1.0\n"
+                              "*CONTROL_TERMINATION\n1.0\n*END\n");
+  const pdamp::Model m = read_deck(path);
+  REQUIRE(m.nodes.size() == 1);
+  CHECK(m.nodes[0].position.z() == 4.0);
+  CHECK(m.node_mass(1) == 1.0);
+}
+
 TEST_CASE("reader: keywords are case-insensitive and a keyword line may carry trailing text", "[reader]") {
   pdamp::test::TempDir dir;
   const auto path = dir.write("d.k", "*KEYWORD 100m\n*control_Termination\n1.0\n*Node\n1\n*element_mass\n1,1,1\n");
