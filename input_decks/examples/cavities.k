@@ -40,9 +40,9 @@ $ particle-centre nodes: 3 in the cylinder, 3 in the box, 3 in the cube
 302, 0.065, 0.005, -0.007
 303, 0.075, -0.005, 0.007
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       2.0
-         2         2       0.5
+$#   eid     nid            mass     pid
+       1       1             2.0
+       2       2             0.5
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3  1.2633e5     20.11

@@ -30,8 +30,8 @@ $#   nid               x               y               z
      103           0.195           0.005          -0.007
      104           0.205           0.005          -0.007
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       0.5
+$#   eid     nid            mass     pid
+       1       1             0.5
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         1  1.9739e5     6.283

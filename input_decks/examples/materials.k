@@ -20,8 +20,8 @@ m, kg, s
 $#   nid               x               y               z
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       0.5
+$#   eid     nid            mass     pid
+       1       1             0.5
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3  4.9348e4     1.571

@@ -21,9 +21,9 @@ $#   nid               x               y               z
        1             0.0             0.0             0.0
        2             0.0             0.0           0.040
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       1.0
-         2         2       0.2
+$#   eid     nid            mass     pid
+       1       1             1.0
+       2       2             0.2
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3  2.4674e4     3.142

@@ -26,8 +26,8 @@ $ free format: nid, x, y, z
 104, 0.0, 0.0, 2.9e-3
 105, 0.0, 0.0, 8.0e-3
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       1.0
+$#   eid     nid            mass     pid
+       1       1             1.0
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3  6.3165e4     5.027

@@ -25,10 +25,10 @@ $#   nid               x               y               z
        2             0.0             0.0            0.05
        3             0.0             0.0            0.08
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         2      0.75
-         2         2      0.05
-         3         3      0.08
+$#   eid     nid            mass     pid
+       1       2            0.75
+       2       2            0.05
+       3       3            0.08
 $ Between two structural nodes: k = 0.80 (2 pi 60)^2, c = 2 (0.01) sqrt(k 0.80).
 *ELEMENT_SPRING
 $#     eid        n1        n2       dof         k         c

@@ -33,6 +33,6 @@ R M_CARRY , RO_ST*4/3*pi*(DIAM/2)**3
 include/beam.k
 include/sweep.k
 *ELEMENT_MASS
-$#     eid       nid      mass
-         2         1  &M_CARRY
+$#   eid     nid            mass     pid
+       2       1        &M_CARRY
 *END

@@ -21,8 +21,8 @@ R C_BEAM  , 11.29
 $#   nid               x               y               z
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1    &M_TIP
+$#   eid     nid            mass     pid
+       1       1          &M_TIP
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3   &K_BEAM   &C_BEAM

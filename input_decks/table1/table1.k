@@ -47,8 +47,8 @@ R ADDED   , choose(CONFIG+1, 1.2253, 0, 0, 0, 0, 0, 0, 0)
 beam_and_cavity.k
 $ The equivalent-mass row's lumped mass (zero for the particle rows).
 *ELEMENT_MASS
-$#     eid       nid      mass
-         2         1    &ADDED
+$#   eid     nid            mass     pid
+       2       1          &ADDED
 *MAT_ELASTIC
 $#     mid        ro         e        pr
          1      7.86   1.93e12      0.29

@@ -86,7 +86,7 @@ FieldValue convert(const std::string& raw, const FieldSpec& field, const DeckLin
     return value;
   }
   value.given = true;
-  if (field.kind == FieldKind::Text || field.ignored) return value;
+  if (field.kind == FieldKind::Text) return value;
 
   if (raw[0] == '&' || (raw.size() > 1 && raw[0] == '-' && raw[1] == '&')) {
     const bool negative = raw[0] == '-';

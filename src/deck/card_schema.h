@@ -71,6 +71,8 @@ FieldSpec required_int(std::string name, Bounds bounds, std::string meaning);
 FieldSpec optional_int(std::string name, double default_value, Bounds bounds, std::string meaning);
 FieldSpec text_field(std::string name, std::string meaning);
 /// An LS-DYNA field that pdamp reads past; a value there is noted in the log.
-FieldSpec ignored_field(std::string name);
+/// An LS-DYNA field pdamp reads and ignores: it must still hold a value of its kind (a number
+/// unless `kind` is Text), so digits spilled into it from the field before are an error.
+FieldSpec ignored_field(std::string name, FieldKind kind = FieldKind::Real);
 
 }  // namespace pdamp

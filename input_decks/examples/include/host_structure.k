@@ -9,8 +9,8 @@ $ ------------------------------------------------------------------------------
 $#   nid               x               y               z
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1   &M_HOST
+$#   eid     nid            mass     pid
+       1       1         &M_HOST
 *INCLUDE
 host_spring.k
 *END

@@ -55,8 +55,8 @@ R MG      , -G
 $#   nid               x               y               z
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1    &M_TIP
+$#   eid     nid            mass     pid
+       1       1          &M_TIP
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3   &K_BEAM   &C_BEAM

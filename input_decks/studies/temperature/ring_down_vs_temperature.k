@@ -92,8 +92,8 @@ $#       t
 $#   nid               x               y               z
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1   &M_HOST
+$#   eid     nid            mass     pid
+       1       1         &M_HOST
 *ELEMENT_SPRING_GROUND
 $#     eid       nid       dof         k         c
          1         1         3   &K_HOST   &C_HOST

@@ -86,8 +86,9 @@ KeywordSpec element_shell_keyword() {
   KeywordSpec k{"ELEMENT_SHELL", "a facet of a faceted cavity wall (N4 = N3: a triangle)", {}, {}, false, nullptr};
   k.repeat = {CardSpec{{positive_id("EID", "element id"), positive_id("PID", "part"), positive_id("N1", "node 1"),
                         positive_id("N2", "node 2"), positive_id("N3", "node 3"),
-                        optional_int("N4", 0, non_negative(), "node 4 (0 or N3: a triangle)"), ignored_field("N5"),
-                        ignored_field("N6"), ignored_field("N7"), ignored_field("N8")}}};
+                        optional_int("N4", 0, non_negative(), "node 4 (0 or N3: a triangle)"),
+                        ignored_field("N5", FieldKind::Integer), ignored_field("N6", FieldKind::Integer),
+                        ignored_field("N7", FieldKind::Integer), ignored_field("N8", FieldKind::Integer)}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];

@@ -52,10 +52,10 @@ KeywordSpec parameter_expression_keyword() {
 
 KeywordSpec control_termination_keyword() {
   KeywordSpec k{"CONTROL_TERMINATION", "when the run ends", {}, {}, true, nullptr};
-  k.head = {
-      CardSpec{{required_real("ENDTIM", "time", positive(), "end time"),
-                optional_int("ENDCYC", 0, non_negative(), "end after this many steps (0: no limit)"),
-                ignored_field("DTMIN"), ignored_field("ENDENG"), ignored_field("ENDMAS"), ignored_field("NOSOL")}}};
+  k.head = {CardSpec{{required_real("ENDTIM", "time", positive(), "end time"),
+                      optional_int("ENDCYC", 0, non_negative(), "end after this many steps (0: no limit)"),
+                      ignored_field("DTMIN"), ignored_field("ENDENG"), ignored_field("ENDMAS"),
+                      ignored_field("NOSOL", FieldKind::Integer)}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     const ParsedCard& c = b.head()[0];
     m.model().controls.end_time = c.real("ENDTIM");
@@ -70,9 +70,10 @@ KeywordSpec control_timestep_keyword() {
       "CONTROL_TIMESTEP", "the time step: fixed, or a fraction of the stable contact step", {}, {}, true, nullptr};
   k.head = {
       CardSpec{{optional_real("DTINIT", 0.0, "time", non_negative(), "> 0: the step used throughout; 0: automatic"),
-                optional_real("TSSFAC", 1.0, "1", positive(), "scale on the automatic step"), ignored_field("ISDO"),
-                ignored_field("TSLIMT"), ignored_field("DT2MS"), ignored_field("LCTM"), ignored_field("ERODE"),
-                ignored_field("MS1ST")}}};
+                optional_real("TSSFAC", 1.0, "1", positive(), "scale on the automatic step"),
+                ignored_field("ISDO", FieldKind::Integer), ignored_field("TSLIMT"), ignored_field("DT2MS"),
+                ignored_field("LCTM", FieldKind::Integer), ignored_field("ERODE", FieldKind::Integer),
+                ignored_field("MS1ST", FieldKind::Integer)}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     const ParsedCard& c = b.head()[0];
     m.model().controls.fixed_time_step = c.real("DTINIT");

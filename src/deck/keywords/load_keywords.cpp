@@ -18,8 +18,8 @@ CardSpec curve_header() {
                    optional_real("SFA", 1.0, "1", Bounds(), "abscissa scale (0 means 1)"),
                    optional_real("SFO", 1.0, "1", Bounds(), "ordinate scale (0 means 1)"),
                    optional_real("OFFA", 0.0, "abscissa", Bounds(), "abscissa offset"),
-                   optional_real("OFFO", 0.0, "ordinate", Bounds(), "ordinate offset"), ignored_field("DATTYP"),
-                   ignored_field("LCINT")}};
+                   optional_real("OFFO", 0.0, "ordinate", Bounds(), "ordinate offset"),
+                   ignored_field("DATTYP", FieldKind::Integer), ignored_field("LCINT", FieldKind::Integer)}};
 }
 
 Curve read_curve_header(const ParsedCard& c, ModelBuilder& m) {
@@ -117,8 +117,9 @@ KeywordSpec load_node_sweep_keyword() {
 KeywordSpec load_node_point_keyword() {
   KeywordSpec k{"LOAD_NODE_POINT", "a force SF times a curve on a node", {}, {}, false, nullptr};
   k.repeat = {CardSpec{{positive_id("NID", "loaded node"), dof_field(), positive_id("LCID", "curve id"),
-                        optional_real("SF", 1.0, "1", Bounds(), "scale on the curve"), ignored_field("CID"),
-                        ignored_field("M1"), ignored_field("M2"), ignored_field("M3")}}};
+                        optional_real("SF", 1.0, "1", Bounds(), "scale on the curve"),
+                        ignored_field("CID", FieldKind::Integer), ignored_field("M1", FieldKind::Integer),
+                        ignored_field("M2", FieldKind::Integer), ignored_field("M3", FieldKind::Integer)}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];
@@ -184,7 +185,8 @@ KeywordSpec initial_velocity_node_keyword() {
                         optional_real("VZ", 0.0, "length/time", Bounds(), "velocity z"),
                         optional_real("VXR", 0.0, "rad/time", Bounds(), "angular velocity x"),
                         optional_real("VYR", 0.0, "rad/time", Bounds(), "angular velocity y"),
-                        optional_real("VZR", 0.0, "rad/time", Bounds(), "angular velocity z"), ignored_field("ICID")}}};
+                        optional_real("VZR", 0.0, "rad/time", Bounds(), "angular velocity z"),
+                        ignored_field("ICID", FieldKind::Integer)}}};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];

@@ -66,7 +66,8 @@ KeywordSpec mat_rigid_keyword() {
   CardSpec card1{{material_id(), required_real("RO", "mass/length^3", non_negative(), "density (unused for walls)"),
                   optional_real("E", 0.0, "force/length^2", non_negative(),
                                 "contact modulus of the wall (0: rigid, the particle alone deforms)"),
-                  poisson(), ignored_field("N"), ignored_field("COUPLE"), ignored_field("M"), ignored_field("ALIAS")}};
+                  poisson(), ignored_field("N"), ignored_field("COUPLE"), ignored_field("M"),
+                  ignored_field("ALIAS", FieldKind::Text)}};
   CardSpec card2{{ignored_field("CMO"), ignored_field("CON1"), ignored_field("CON2")}};
   CardSpec card3{{ignored_field("LCO"), ignored_field("A2"), ignored_field("A3"), ignored_field("V1"),
                   ignored_field("V2"), ignored_field("V3")}};
@@ -91,8 +92,10 @@ KeywordSpec part_keyword() {
   heading.text = true;
   heading.fields[0].default_value = 0.0;  // a blank heading is allowed
   CardSpec card{{required_int("PID", Bounds{0, 2147483647.0, true, false}, "part id"),
-                 optional_int("SECID", 0, Bounds(), "section (unused)"), material_id(), ignored_field("EOSID"),
-                 ignored_field("HGID"), ignored_field("GRAV"), ignored_field("ADPOPT"), ignored_field("TMID")}};
+                 optional_int("SECID", 0, Bounds(), "section (unused)"), material_id(),
+                 ignored_field("EOSID", FieldKind::Integer), ignored_field("HGID", FieldKind::Integer),
+                 ignored_field("GRAV", FieldKind::Integer), ignored_field("ADPOPT", FieldKind::Integer),
+                 ignored_field("TMID", FieldKind::Integer)}};
   k.repeat = {heading, card};
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {

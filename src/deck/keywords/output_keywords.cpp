@@ -14,7 +14,7 @@ KeywordSpec interval_keyword(const std::string& name, const std::string& summary
   KeywordSpec k{name, summary, {}, {}, true, nullptr};
   CardSpec card{{required_real("DT", "time", positive(), "simulated time between outputs")}};
   if (lsdyna_fields)
-    for (const char* f : {"BINARY", "LCUR", "IOOPT"}) card.fields.push_back(ignored_field(f));
+    for (const char* f : {"BINARY", "LCUR", "IOOPT"}) card.fields.push_back(ignored_field(f, FieldKind::Integer));
   k.head = {card};
   k.handler = set_interval<Interval>;
   return k;

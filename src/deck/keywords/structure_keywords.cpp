@@ -59,7 +59,8 @@ KeywordSpec element_mass_keyword() {
                 nullptr};
   k.repeat = {CardSpec{{node_id("EID", "element id"), node_id("NID", "node id"),
                         required_real("MASS", "mass", non_negative(), "lumped mass (masses on one node add up)"),
-                        ignored_field("PID")}}};
+                        ignored_field("PID", FieldKind::Integer)},
+                       {8, 8, 16, 8}}};  // LS-DYNA's card
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];

@@ -6,7 +6,7 @@ I NPART   , 3
 *NODE
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *MAT_ELASTIC

@@ -2,7 +2,7 @@
 *NODE
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *PART

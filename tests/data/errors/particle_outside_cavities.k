@@ -4,7 +4,7 @@
        2             0.0             0.0             0.0
        3             1.5             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *MAT_ELASTIC

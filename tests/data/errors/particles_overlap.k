@@ -5,7 +5,7 @@
        3             0.5             0.0             0.0
        4             0.2             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *MAT_ELASTIC

@@ -11,7 +11,7 @@ $ A closed cube of six quads whose top facet has node 17 moved onto the edge 15-
       17            0.01             0.0            0.02
       18             0.0            0.02            0.02
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_ELASTIC
          1    7860.0   1.93e11      0.29
 *MAT_RIGID

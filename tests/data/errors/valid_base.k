@@ -3,7 +3,7 @@ $ A minimal valid deck: the other decks in this folder each break one thing in a
 *NODE
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *PART

@@ -12,10 +12,10 @@
      207           0.102           0.001           0.001
      208            0.10           0.001           0.001
 *ELEMENT_MASS
-$#     eid       nid      mass
-         1         1       0.5
-         2         1      0.25
-         3         2       1.0
+$#   eid     nid            mass     pid
+       1       1             0.5
+       2       1            0.25
+       3       2             1.0
 *ELEMENT_SPRING_GROUND
 1, 1, 3, 4.0e4, 2.0
 *ELEMENT_SPRING

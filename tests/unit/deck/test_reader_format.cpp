@@ -149,6 +149,36 @@ TEST_CASE("reader: *COMMENT skips its lines up to the next keyword", "[reader]")
   CHECK(m.node_mass(1) == 1.0);
 }
 
+TEST_CASE(
+    "reader: *ELEMENT_MASS in LS-DYNA's columns 8, 8, 16, 8 as LS-PrePost writes it; the old 10-column "
+    "layout is refused, never misread",
+    "[reader]") {
+  pdamp::test::TempDir dir;
+  auto deck = [&](const std::string& mass_lines) {
+    return dir.write("m.k", "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n2, 1.0, 0.0, 0.0\n*ELEMENT_MASS\n" + mass_lines +
+                                "*CONTROL_TERMINATION\n1.0\n*END\n");
+  };
+  const pdamp::Model m =
+      read_deck(deck("       1       1             1.5       0\n       2       2           0.125\n"));
+  CHECK(m.node_mass(1) == 1.5);  // read as 1 with 10-column fields
+  CHECK(m.node_mass(2) == 0.125);
+  // The layout pdamp wrote before: EID's 8 columns are blank, so it is refused, not misread.
+  try {
+    read_deck(deck("         1         1       1.0\n"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.keyword() == "ELEMENT_MASS");
+    CHECK(e.field() == "EID");
+  }
+  // An ignored field still parses as its type: PID is an integer.
+  try {
+    read_deck(deck("       1       1             1.5     0.5\n"));
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "PID");
+  }
+}
+
 TEST_CASE("reader: keywords are case-insensitive and a keyword line may carry trailing text", "[reader]") {
   pdamp::test::TempDir dir;
   const auto path = dir.write("d.k", "*KEYWORD 100m\n*control_Termination\n1.0\n*Node\n1\n*element_mass\n1,1,1\n");

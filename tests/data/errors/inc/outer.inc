@@ -4,4 +4,4 @@ $ Included by error_in_nested_include.k; includes inner.inc from this folder.
 *INCLUDE
 inner.inc
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0

@@ -3,7 +3,7 @@ $ Two generated spheres from NID0 2147483647: the second id would pass the large
 *NODE
        1             0.0             0.0             0.0
 *ELEMENT_MASS
-         1         1       1.0
+       1       1             1.0
 *MAT_RIGID
          1       1.0
 *MAT_ELASTIC
