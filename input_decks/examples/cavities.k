@@ -78,11 +78,11 @@ $#   cavid       nid       pid      xmin      ymin      zmin      xmax      ymax
          2         1         1     0.020    -0.010    -0.005     0.040     0.010     0.005
 $ ---- the cube: six quads, numbered so that their normals point out -------------------------
 *ELEMENT_SHELL
-$#     eid       pid        n1        n2        n3        n4
-         1         3        11        14        13        12
-         2         3        15        16        17        18
-         3         3        11        12        16        15
-         4         3        14        18        17        13
+$#   eid     pid      n1      n2      n3      n4
+       1       3      11      14      13      12
+       2       3      15      16      17      18
+       3       3      11      12      16      15
+       4       3      14      18      17      13
 $ eid, pid, n1, n2, n3, n4
 5, 3, 11, 15, 18, 14
 6, 3, 12, 13, 17, 16

@@ -88,7 +88,8 @@ KeywordSpec element_shell_keyword() {
                         positive_id("N2", "node 2"), positive_id("N3", "node 3"),
                         optional_int("N4", 0, non_negative(), "node 4 (0 or N3: a triangle)"),
                         ignored_field("N5", FieldKind::Integer), ignored_field("N6", FieldKind::Integer),
-                        ignored_field("N7", FieldKind::Integer), ignored_field("N8", FieldKind::Integer)}}};
+                        ignored_field("N7", FieldKind::Integer), ignored_field("N8", FieldKind::Integer)},
+                       {8, 8, 8, 8, 8, 8, 8, 8, 8, 8}}};  // LS-DYNA's card: ten fields of 8
   k.handler = [](const ParsedBlock& b, ModelBuilder& m) {
     for (const auto& group : b.groups()) {
       const ParsedCard& c = group[0];

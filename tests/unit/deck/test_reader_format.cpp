@@ -31,6 +31,17 @@ TEST_CASE("reader: fixed-width fields, 10 wide, and *NODE 8/16/16/16", "[reader]
   CHECK(m[3] == "0.29");
 }
 
+TEST_CASE("reader: *ELEMENT_SHELL in LS-DYNA's ten 8-column fields", "[reader]") {
+  const pdamp::CardSpec& shell = pdamp::find_keyword("ELEMENT_SHELL")->repeat[0];
+  const auto f =
+      pdamp::split_fields({"     101       3      11      14      13      12", {"x.k", 1}}, shell, "ELEMENT_SHELL");
+  REQUIRE(f.size() >= 6);
+  CHECK(f[0] == "101");
+  CHECK(f[1] == "3");
+  CHECK(f[2] == "11");
+  CHECK(f[5] == "12");
+}
+
 TEST_CASE("reader: free format splits at commas, trims blanks, keeps empty fields", "[reader]") {
   const pdamp::CardSpec& mat = pdamp::find_keyword("MAT_ELASTIC")->head[0];
   const auto f = pdamp::split_fields({" 1 ,7860.0,, 0.3 ,", {"x.k", 1}}, mat, "MAT_ELASTIC");
