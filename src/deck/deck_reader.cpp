@@ -6,6 +6,7 @@
 #include "core/fnv_hash.h"
 #include "core/text.h"
 #include "deck/card_parser.h"
+#include "deck/keyword_options.h"
 #include "deck/keyword_table.h"
 #include "deck/model_builder.h"
 #include "deck/parameters.h"
@@ -51,13 +52,16 @@ void define_parameters(const KeywordBlock& block, const KeywordSpec& spec, Param
 }  // namespace
 
 Model read_deck(const std::string& deck_path, const DeckOptions& options) {
-  const std::vector<KeywordBlock> blocks = read_keyword_blocks(deck_path);
+  std::vector<KeywordBlock> blocks = read_keyword_blocks(deck_path);
   Fnv1a digest;
   for (const KeywordBlock& block : blocks) {
     digest.text(block.keyword);
     for (const DeckLine& line : block.lines) digest.text(line.text);
   }
   for (const auto& [name, value] : options.overrides) digest.text(name).text(value);
+
+  // LS-DYNA's _TITLE and _ID options: their cards read, the keywords read as without them.
+  const std::vector<KeywordOption> options_read = take_keyword_options(blocks);
 
   // Every keyword must be known before anything else is read.
   for (const KeywordBlock& block : blocks) {
@@ -79,6 +83,10 @@ Model read_deck(const std::string& deck_path, const DeckOptions& options) {
   ModelBuilder builder(deck_path);
   builder.model().parameters = parameters.resolved_all();
   builder.model().input_digest = digest.hex();
+  // The options' titles and headings label the model only: listed with the fields read but unused.
+  for (const KeywordOption& o : options_read)
+    builder.model().ignored_fields.push_back({o.keyword, o.id != 0 ? "ID, HEADING" : "TITLE",
+                                              o.id != 0 ? std::to_string(o.id) + ", " + o.title : o.title, o.where});
 
   std::map<std::string, SourceLocation> seen_unique;
   for (const KeywordBlock& block : blocks) {

@@ -190,6 +190,42 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("reader: LS-DYNA's _TITLE and _ID options: their card read and listed, the keyword read as without them",
+          "[reader]") {
+  pdamp::test::TempDir dir;
+  const auto path = dir.write("o.k",
+                              "*KEYWORD\n*NODE\n1, 0.0, 0.0, 0.0\n2, 1.0, 0.0, 0.0\n*ELEMENT_MASS\n1, 2, 1.0\n"
+                              "*BOUNDARY_SPC_NODE_ID\n        12support at the root\n1, 0, 1, 1, 1\n"
+                              "*ELEMENT_SPRING\n1, 1, 2, 3, 100.0\n*MAT_RIGID_TITLE\nsteel housing\n2, 7860.0\n"
+                              "*DEFINE_CURVE_TITLE\nramp\n7\n0.0, 0.0\n1.0, 1.0\n*CONTROL_TERMINATION\n1.0\n*END\n");
+  const pdamp::Model m = read_deck(path);
+  REQUIRE(m.fixed_dofs.size() == 1);
+  CHECK(m.fixed_dofs[0].node == 1);
+  CHECK(m.fixed_dofs[0].fixed[2]);
+  CHECK(m.fixed_dofs[0].where.line == 9);  // the card after the _ID card
+  REQUIRE(m.materials.size() == 1);
+  CHECK(m.materials[0].id == 2);
+  CHECK(m.curve(7) != nullptr);
+  std::vector<std::string> noted;
+  for (const pdamp::IgnoredField& f : m.ignored_fields) noted.push_back(f.keyword + " " + f.value);
+  CHECK(noted == std::vector<std::string>{"BOUNDARY_SPC_NODE_ID 12, support at the root",
+                                          "MAT_RIGID_TITLE steel housing", "DEFINE_CURVE_TITLE ramp"});
+  // The option's card missing, or an id that is not an integer; an option LS-DYNA's keyword lacks.
+  const auto missing = dir.write("m.k", "*KEYWORD\n*MAT_RIGID_TITLE\n*END\n");
+  const auto bad_id = dir.write("b.k", "*KEYWORD\n*BOUNDARY_SPC_NODE_ID\n      1.5x\n1, 0, 1\n*END\n");
+  const auto no_such = dir.write("n.k", "*KEYWORD\n*ELEMENT_MASS_TITLE\nmass\n1, 1, 1.0\n*END\n");
+  for (const auto& [deck, field] :
+       std::vector<std::pair<std::string, std::string>>{{missing, "TITLE"}, {bad_id, "ID"}, {no_such, ""}}) {
+    INFO(deck);
+    try {
+      read_deck(deck);
+      FAIL("no error");
+    } catch (const InputError& e) {
+      CHECK(e.field() == field);
+    }
+  }
+}
+
 TEST_CASE("reader: keywords are case-insensitive and a keyword line may carry trailing text", "[reader]") {
   pdamp::test::TempDir dir;
   const auto path = dir.write("d.k", "*KEYWORD 100m\n*control_Termination\n1.0\n*Node\n1\n*element_mass\n1,1,1\n");
