@@ -17,8 +17,8 @@ KeywordOption read_id_card(const KeywordBlock& block, const std::string& base) {
   const DeckLine& line = block.lines.front();
   const size_t comma = line.text.find(',');
   const std::string id_text = trim(comma != std::string::npos ? line.text.substr(0, comma) : line.text.substr(0, 10));
-  const std::string heading =
-      trim(comma != std::string::npos ? line.text.substr(comma + 1) : (line.text.size() > 10 ? line.text.substr(10) : ""));
+  const std::string heading = trim(comma != std::string::npos ? line.text.substr(comma + 1)
+                                                              : (line.text.size() > 10 ? line.text.substr(10) : ""));
   KeywordOption o{block.keyword, heading, 0, line.where};
   if (!id_text.empty()) {
     const auto id = parse_real(id_text);

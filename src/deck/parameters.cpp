@@ -49,6 +49,13 @@ double ParameterTable::value(const std::string& name, const SourceLocation& use,
                              const std::string& field) {
   const auto found = entries_.find(to_upper(name));
   if (found == entries_.end()) {
+    // A field takes one parameter; `&TEND*2` is arithmetic, which only *PARAMETER_EXPRESSION does.
+    if (name.find_first_of("+-*/^() ") != std::string::npos)
+      throw InputError(use, keyword, field,
+                       "'&" + name +
+                           "': a field takes a number or one &parameter, not arithmetic; compute it with "
+                           "*PARAMETER_EXPRESSION (R NAME, " +
+                           name + ") and give &NAME here");
     const std::string near = nearest_word(name, order_);
     throw InputError(use, keyword, field,
                      "parameter " + to_upper(name) + " is not defined" +

@@ -85,3 +85,17 @@ TEST_CASE("parameters: a parameter defined twice is refused at the second", "[pa
     CHECK_THAT(e.message(), Catch::Contains("already defined at") && Catch::Contains(":3"));
   }
 }
+
+TEST_CASE("parameters: arithmetic in a field points to *PARAMETER_EXPRESSION", "[parameters]") {
+  pdamp::test::TempDir dir;
+  const auto path = dir.write("a.k", "*KEYWORD\n*PARAMETER\nR TEND, 2.0\n*CONTROL_TERMINATION\n&TEND*2\n*END\n");
+  try {
+    pdamp::read_deck(path);
+    FAIL("no error");
+  } catch (const pdamp::InputError& e) {
+    CHECK(e.where().line == 5);
+    CHECK(e.keyword() == "CONTROL_TERMINATION");
+    CHECK_THAT(e.message(), Catch::Contains("*PARAMETER_EXPRESSION"));
+    CHECK_THAT(e.message(), Catch::Contains("&TEND*2"));
+  }
+}
