@@ -3,6 +3,7 @@
 // refused with the card's file and line.
 #include <array>
 #include <catch2/catch.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "deck/deck_reader.h"
@@ -24,14 +25,8 @@ std::string chain(const std::string& node2_codes) {
 }  // namespace
 
 TEST_CASE("*NODE TC holds the translations LS-DYNA's code names; RC 7 holds the rotations", "[reader][node]") {
-  const std::array<std::array<bool, 3>, 8> held{{{false, false, false},
-                                                 {true, false, false},
-                                                 {false, true, false},
-                                                 {false, false, true},
-                                                 {true, true, false},
-                                                 {false, true, true},
-                                                 {true, false, true},
-                                                 {true, true, true}}};
+  // LS-DYNA's codes, written as the axes each holds.
+  const std::array<std::string, 8> held{"", "x", "y", "z", "xy", "yz", "xz", "xyz"};
   for (int tc = 0; tc <= 7; ++tc) {
     INFO("TC " << tc);
     pdamp::test::TempDir dir;
@@ -46,7 +41,7 @@ TEST_CASE("*NODE TC holds the translations LS-DYNA's code names; RC 7 holds the 
     const pdamp::FixedDofs& two = m.fixed_dofs[1];
     CHECK(two.node == 2);
     for (int d = 0; d < 3; ++d)
-      CHECK(two.fixed[static_cast<size_t>(d)] == held[static_cast<size_t>(tc)][static_cast<size_t>(d)]);
+      CHECK(two.fixed[static_cast<size_t>(d)] == (held[static_cast<size_t>(tc)].find("xyz"[d]) != std::string::npos));
     for (int d = 3; d < 6; ++d) CHECK_FALSE(two.fixed[static_cast<size_t>(d)]);
     CHECK(two.where.line == 4);
   }
