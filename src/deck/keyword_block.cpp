@@ -22,6 +22,7 @@ class DeckFileReader {
   std::vector<KeywordBlock> blocks;
 
   void read(const fs::path& path, const std::string& shown, bool is_main) {
+    if (is_main) main_folder_ = path.parent_path();
     std::ifstream in(path);
     if (!in) throw InputError(shown + ": cannot open the deck");
     stack_.push_back({fs::weakly_canonical(path), shown});
@@ -39,6 +40,8 @@ class DeckFileReader {
     };
     bool in_block = false;    // a keyword of this file is open and takes data lines
     bool in_comment = false;  // *COMMENT: its lines, up to the next keyword, are notes
+    bool in_path = false;     // *INCLUDE_PATH(_RELATIVE): its lines are folders to look in
+    bool path_relative = false;
     while (std::getline(in, raw)) {
       ++line_number;
       if (!raw.empty() && raw.back() == '\r') raw.pop_back();
@@ -56,7 +59,7 @@ class DeckFileReader {
       }
 
       if (raw[0] == '*') {
-        in_comment = false;
+        in_comment = in_path = false;
         const std::string head = trim(raw.substr(1));
         const std::string name = to_upper(head.substr(0, head.find_first_of(" \t")));
         if (name.empty()) throw InputError(where, "", "", "a '*' with no keyword name");
@@ -68,6 +71,11 @@ class DeckFileReader {
         if (name == "KEYWORD") continue;  // also allowed at the top of an included file
         if (name == "COMMENT") {
           in_comment = true;
+          continue;
+        }
+        if (name == "INCLUDE_PATH" || name == "INCLUDE_PATH_RELATIVE") {
+          in_path = true;
+          path_relative = name == "INCLUDE_PATH_RELATIVE";
           continue;
         }
         if (name == "END") break;  // text after *END is ignored (in an include: the rest of that file)
@@ -83,6 +91,12 @@ class DeckFileReader {
       }
 
       if (in_comment) continue;
+      if (in_path) {
+        // Relative to the main deck's folder (_RELATIVE) or to the folder pdamp runs in.
+        const fs::path folder(trim(raw));
+        search_path_.push_back(folder.is_absolute() || !path_relative ? folder : main_folder_ / folder);
+        continue;
+      }
       if (in_include) {
         include_named = true;
         include(trim(raw), where, path);
@@ -99,12 +113,23 @@ class DeckFileReader {
 
  private:
   std::vector<OpenFile> stack_;
+  fs::path main_folder_;
+  std::vector<fs::path> search_path_;  // from *INCLUDE_PATH cards read so far, in order
 
   void include(const std::string& name, const SourceLocation& where, const fs::path& including_file) {
-    const fs::path target = fs::path(name).is_absolute() ? fs::path(name) : including_file.parent_path() / name;
+    // The including file's folder first, then the *INCLUDE_PATH folders given above this line.
+    std::vector<fs::path> tried{fs::path(name).is_absolute() ? fs::path(name) : including_file.parent_path() / name};
+    if (!fs::path(name).is_absolute())
+      for (const fs::path& folder : search_path_) tried.push_back(folder / name);
     std::error_code ec;
-    if (!fs::is_regular_file(target, ec))
-      throw InputError(where, "INCLUDE", "FILENAME", "cannot open '" + name + "' (looked for " + target.string() + ")");
+    fs::path target;
+    for (const fs::path& candidate : tried)
+      if (target.empty() && fs::is_regular_file(candidate, ec)) target = candidate;
+    if (target.empty()) {
+      std::string looked;
+      for (const fs::path& candidate : tried) looked += (looked.empty() ? "" : ", ") + candidate.string();
+      throw InputError(where, "INCLUDE", "FILENAME", "cannot open '" + name + "' (looked for " + looked + ")");
+    }
     const fs::path canonical = fs::weakly_canonical(target);
     for (const OpenFile& open : stack_) {
       if (open.canonical == canonical) {

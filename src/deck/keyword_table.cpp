@@ -65,7 +65,7 @@ const KeywordSpec* find_keyword(const std::string& name) {
 }
 
 std::vector<std::string> all_keyword_names() {
-  std::vector<std::string> names = {"KEYWORD", "INCLUDE", "COMMENT", "END"};
+  std::vector<std::string> names = {"KEYWORD", "INCLUDE", "INCLUDE_PATH", "INCLUDE_PATH_RELATIVE", "COMMENT", "END"};
   for (const KeywordSpec& spec : keyword_table()) names.push_back(spec.name);
   return names;
 }

@@ -116,7 +116,7 @@ TEST_CASE("the keyword manual documents every keyword and every field", "[deck][
 
 TEST_CASE("the keyword manual documents the reader's own keywords", "[deck][manual]") {
   const std::vector<Section> all = sections(read_lines(kManualPath));
-  for (const char* name : {"KEYWORD", "INCLUDE", "COMMENT", "END"})
+  for (const char* name : {"KEYWORD", "INCLUDE", "INCLUDE_PATH", "INCLUDE_PATH_RELATIVE", "COMMENT", "END"})
     if (keyword_sections(all, name).empty()) FAIL_CHECK("docs/keywords.md has no heading for *" << name);
 }
 

@@ -226,6 +226,35 @@ TEST_CASE("reader: LS-DYNA's _TITLE and _ID options: their card read and listed,
   }
 }
 
+TEST_CASE("reader: *INCLUDE_PATH and *INCLUDE_PATH_RELATIVE folders are searched after the including file's",
+          "[reader]") {
+  pdamp::test::TempDir dir;
+  dir.write("lib/mass.k", "*ELEMENT_MASS\n1, 1, 3.0\n");
+  dir.write("abs/node.k", "*NODE\n1, 0.0, 0.0, 0.0\n");
+  const auto main =
+      dir.write("run/main.k", "*KEYWORD\n*INCLUDE_PATH_RELATIVE\n../lib\n*INCLUDE_PATH\n" + (dir / "abs").string() +
+                                  "\n*INCLUDE\nnode.k\nmass.k\n*CONTROL_TERMINATION\n1.0\n*END\n");
+  const pdamp::Model m = read_deck(main);
+  REQUIRE(m.nodes.size() == 1);
+  CHECK(m.node_mass(1) == 3.0);
+  // Only the paths above an *INCLUDE apply; the error names every place tried.
+  const auto late = dir.write("run/late.k", "*KEYWORD\n*INCLUDE\nmass.k\n*INCLUDE_PATH_RELATIVE\n../lib\n*END\n");
+  try {
+    read_deck(late);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "FILENAME");
+    CHECK_THAT(e.message(), Catch::Contains("cannot open 'mass.k'"));
+  }
+  const auto missing = dir.write("run/missing.k", "*KEYWORD\n*INCLUDE_PATH_RELATIVE\n../lib\n*INCLUDE\nnone.k\n*END\n");
+  try {
+    read_deck(missing);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.message(), Catch::Contains("lib/none.k"));
+  }
+}
+
 TEST_CASE("reader: keywords are case-insensitive and a keyword line may carry trailing text", "[reader]") {
   pdamp::test::TempDir dir;
   const auto path = dir.write("d.k", "*KEYWORD 100m\n*control_Termination\n1.0\n*Node\n1\n*element_mass\n1,1,1\n");
