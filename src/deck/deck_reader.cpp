@@ -19,7 +19,9 @@ std::pair<char, std::string> split_type_name(const ParsedCard& card, const std::
   const std::string text = trim(card.text(field));
   const char type = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
   const std::string name = to_upper(trim(text.substr(1)));
-  if ((type != 'R' && type != 'I') || text.size() < 2 || !std::isspace(static_cast<unsigned char>(text[1])))
+  // LS-DYNA's rule: the first character is the type, the rest of the field the name, blanks
+  // between them or not (`RstimTimeS` is the real STIMTIMES).
+  if ((type != 'R' && type != 'I') || text.size() < 2)
     card.fail(field, "'" + text + "' must be a type and a name: `R name` (real) or `I name` (integer)");
   if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
     card.fail(field, "'" + name + "' is not a valid parameter name");

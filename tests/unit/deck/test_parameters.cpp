@@ -99,3 +99,13 @@ TEST_CASE("parameters: arithmetic in a field points to *PARAMETER_EXPRESSION", "
     CHECK_THAT(e.message(), Catch::Contains("&TEND*2"));
   }
 }
+
+TEST_CASE("parameters: a name written against its type letter, as LS-DYNA reads it", "[parameters]") {
+  pdamp::test::TempDir dir;
+  const auto path = dir.write("p.k",
+                              "*KEYWORD\n*PARAMETER\nRstimTimeS, 0.25, iSteps, 40\n*CONTROL_TERMINATION\n&stimTimeS, "
+                              "&STEPS\n*END\n");
+  const pdamp::Model m = pdamp::read_deck(path);
+  CHECK(m.controls.end_time == 0.25);
+  CHECK(m.controls.end_cycle == 40);
+}
