@@ -178,7 +178,8 @@ case "$case_name" in
     [ $status = 1 ] || fail "an escaping particle: exit status $status, not 1"
     [ "$(grep -c 'run failed' "$work/escape.err")" = 1 ] || fail "the failure was printed other than once: $(cat "$work/escape.err")"
     grep -q "Run failed" "$work/escape/pdamp.log" || fail "the log does not say the run failed"
-    # The same in a cavity split over 2 ranks: a sphere of the bed thrown sideways.
+    # The same in a cavity split over 2 ranks: a sphere of the bed thrown sideways (it stops the
+    # run at its first impact, by the overlap check, as the serial run does).
     sed 's/^\*END$/*INITIAL_VELOCITY_NODE\n1500, 1000.0, 0, 0\n*END/' \
       "$root/input_decks/studies/ranks/settling_bed_2000.k" > "$work/thrown_bed.k"
     status=0
