@@ -187,12 +187,13 @@ void log_traffic(RunLog& log, const RunRanks& ranks, const ExplicitSolver& solve
            format_significant(static_cast<double>(ranks.gathered_bytes())) + " bytes received; cavities split again " +
            std::to_string(ranks.repartitions()) + " times (checked every " + std::to_string(kRebalanceSteps) +
            " steps)");
-  if (solver.ghosts() > 0 || solver.ghosts_sent() > 0)
+  const CavitySlabs& slabs = solver.slabs();
+  if (slabs.ghosts() > 0 || slabs.sent_per_step() > 0)
     log.line("Split cavities (rank 0, at the last list build): " + std::to_string(solver.own_particles()) +
-             " own particles, " + std::to_string(solver.ghosts()) + " ghosts refreshed and " +
-             std::to_string(solver.ghosts_sent()) + " particles sent to other ranks each step; slab imbalance " +
-             format_significant(solver.slabs().slab_imbalance()) + " (the worst at any list build " +
-             format_significant(solver.slabs().worst_slab_imbalance()) + ")");
+             " own particles, " + std::to_string(slabs.ghosts()) + " ghosts refreshed and " +
+             std::to_string(slabs.sent_per_step()) + " particles sent to other ranks each step; slab imbalance " +
+             format_significant(slabs.slab_imbalance()) + " (the worst at any list build " +
+             format_significant(slabs.worst_slab_imbalance()) + ")");
 }
 
 /// One writer per output the deck requests, continuing a restarted run's counts.

@@ -6,23 +6,21 @@
 
 namespace pdamp {
 
-RunRanks::RunRanks(const MpiSession& session, const Model& model)
-    : session_(&session),
-      model_(&model),
-      partition_(partition_cavities(model, session.size(), cavity_weights(model))),
-      link_(session) {}
+RunRanks::RunRanks(const MpiSession& session, const Model& model) : session_(&session), model_(&model), link_(session) {
+  set_partition(partition_cavities(model, session.size(), cavity_weights(model)));
+}
 
-RankShare RunRanks::share() { return {&link_, partition_.owner, structure_owner(), session_->rank()}; }
+RankShare RunRanks::share() { return {&link_, partition_.owner, structure_owner_, session_->rank()}; }
 
-std::vector<int> RunRanks::structure_owner() const {
-  std::vector<int> owner;
-  if (partition_.node_owner.empty()) return owner;
+void RunRanks::set_partition(CavityPartition partition) {
+  partition_ = std::move(partition);
+  structure_owner_.clear();
+  if (partition_.node_owner.empty()) return;
   for (const Node& n : model_->nodes)  // the structure's node order (solver/structure.cpp)
     if (model_->is_structural(n.id)) {
       const auto it = partition_.node_owner.find(n.id);
-      owner.push_back(it == partition_.node_owner.end() ? 0 : it->second);
+      structure_owner_.push_back(it == partition_.node_owner.end() ? 0 : it->second);
     }
-  return owner;
 }
 
 RunRanks::Need RunRanks::need_of(const std::vector<std::string>& due) {
@@ -99,14 +97,7 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
     for (size_t c = 0; c < mine.size(); ++c) entries[c] += static_cast<long long>(all[r * mine.size() + c]);
   const std::vector<double> weight = cavity_weights(*model_, entries);
   CavityPartition now = partition_;
-  now.rank_weight.assign(now.rank_weight.size(), 0.0);
-  for (size_t c = 0; c < weight.size(); ++c) {
-    if (now.owner[c] != kSplitCavity) {
-      now.rank_weight[static_cast<size_t>(now.owner[c])] += weight[c];
-      continue;
-    }
-    for (double& w : now.rank_weight) w += weight[c] / size();  // its slabs are balanced at each build
-  }
+  now.rank_weight = rank_weights(now.owner, weight, size());
   if (now.imbalance() <= limit) return "";
   CavityPartition next = partition_cavities(*model_, size(), weight);
   if (next.imbalance() > 0.95 * now.imbalance()) return "";
@@ -115,7 +106,7 @@ std::string RunRanks::rebalance(ExplicitSolver& solver, double limit) {
   std::vector<unsigned char> whole;
   if (SolverState on_root = whole_state_on_root(solver); root()) whole = state_bytes(on_root);
   const SolverState state = state_from_bytes(session_->broadcast(std::move(whole)));
-  partition_ = next;
+  set_partition(next);
   take_part(solver, state);
   ++repartitions_;
   return "Ranks: split again at t = " + format_real(solver.time()) + " (step " + std::to_string(solver.steps()) +

@@ -30,8 +30,9 @@ class RunRanks {
   int rank() const { return session_->rank(); }
   /// What this rank's solver holds.
   RankShare share();
-  /// The rank that computes each structural node (the structure's node order).
-  std::vector<int> structure_owner() const;
+  /// The rank that computes each structural node (the structure's node order); empty when every
+  /// rank computes the whole structure.
+  const std::vector<int>& structure_owner() const { return structure_owner_; }
   const CavityPartition& partition() const { return partition_; }
   /// What this rank sent in the step's collectives: the solver's link and the balance checks.
   LinkTraffic traffic() const {
@@ -78,6 +79,8 @@ class RunRanks {
   int repartitions() const { return repartitions_; }
 
  private:
+  /// The partition, and the structure's owners in the structure's node order from it.
+  void set_partition(CavityPartition partition);
   /// Collective: the whole state put together on rank 0 from every rank's; empty on the others.
   SolverState whole_state_on_root(const ExplicitSolver& solver);
   /// Runs `action` on rank 0: the message of the Error it threw, else "".
@@ -94,6 +97,7 @@ class RunRanks {
   const MpiSession* session_;
   const Model* model_;
   CavityPartition partition_;
+  std::vector<int> structure_owner_;
   int repartitions_ = 0;
   LinkTraffic loop_;  // the balance checks
   long long gathers_ = 0, gathered_bytes_ = 0;

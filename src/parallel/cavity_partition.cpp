@@ -68,6 +68,18 @@ double CavityPartition::imbalance() const {
   return *std::max_element(rank_weight.begin(), rank_weight.end()) / (total / static_cast<double>(rank_weight.size()));
 }
 
+std::vector<double> rank_weights(const std::vector<int>& owner, const std::vector<double>& weight, int ranks) {
+  std::vector<double> per_rank(static_cast<size_t>(std::max(ranks, 1)), 0.0);
+  for (size_t c = 0; c < owner.size(); ++c) {
+    if (owner[c] != kSplitCavity) {
+      per_rank[static_cast<size_t>(owner[c])] += weight[c];
+      continue;
+    }
+    for (double& w : per_rank) w += weight[c] / static_cast<double>(per_rank.size());
+  }
+  return per_rank;
+}
+
 std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries) {
   std::map<int, size_t> index;
   for (size_t c = 0; c < model.cavities.size(); ++c) index[model.cavities[c].id] = c;
@@ -142,16 +154,13 @@ CavityPartition partition_cavities(const Model& model, int ranks, const std::vec
   if (!split_ids.empty())
     p.method += "; cavity " + split_ids + " split in space over all " + std::to_string(ranks) +
                 " ranks (slabs of whole cell layers, cut by work at every list build)";
-  for (int c = 0; c < n; ++c) {
-    const size_t cavity = static_cast<size_t>(c);
-    if (p.owner[cavity] == kSplitCavity) {
-      for (double& w : p.rank_weight) w += weight[cavity] / ranks;
-      part[cavity] = -1;
-      continue;
-    }
-    p.owner[cavity] = part[cavity];
-    p.rank_weight[static_cast<size_t>(part[cavity])] += weight[cavity];
+  for (size_t c = 0; c < static_cast<size_t>(n); ++c) {
+    if (p.owner[c] == kSplitCavity)
+      part[c] = -1;
+    else
+      p.owner[c] = part[c];
   }
+  p.rank_weight = rank_weights(p.owner, weight, ranks);
   // The structural nodes: METIS's part, or without it the rank of a whole cavity they carry (else 0).
   if (!metis)
     for (size_t v = g.cavities; v < part.size(); ++v) part[v] = 0;

@@ -40,6 +40,10 @@ struct CavityPartition {
   double imbalance() const;
 };
 
+/// The cavities' `weight` summed per rank of `ranks` by `owner`; a split cavity's (kSplitCavity)
+/// shared equally, since its slabs are balanced at every list build.
+std::vector<double> rank_weights(const std::vector<int>& owner, const std::vector<double>& weight, int ranks);
+
 /// Each cavity's work: its particles plus its contact-list entries (pairs and walls), or its
 /// particles alone before any list exists (`entries` empty).
 std::vector<double> cavity_weights(const Model& model, const std::vector<long long>& entries = {});

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <tuple>
 
 #include "contact/cell_grid.h"
 #include "core/error.h"
@@ -99,17 +98,6 @@ struct SlabGrid {
 };
 
 }  // namespace
-
-void SlabPlacement::reorder(const std::vector<size_t>& order) {
-  auto permute = [&order](auto& field) {
-    std::decay_t<decltype(field)> out(order.size());
-    for (size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
-    field.swap(out);
-  };
-  permute(holder);
-  permute(key);
-  permute(ghost);
-}
 
 void SlabPlacement::own_all(size_t n, int rank) {
   holder.assign(n, rank);

@@ -23,6 +23,7 @@
 #include "contact/contact_store.h"
 #include "contact/force_kernel.h"
 #include "contact/neighbour_lists.h"
+#include "core/field_list.h"
 #include "solver/rank_link.h"
 #include "state/particle_state.h"
 
@@ -35,8 +36,14 @@ struct SlabPlacement {
   std::vector<long long> key;       ///< its place in its split cavity's serial order; -1 in a whole cavity
   std::vector<std::uint8_t> ghost;  ///< 1 where another rank owns it (the contact pass's mask)
 
+  template <class Self, class Visit>
+  static void fields(Self& s, Visit&& visit) {
+    visit("holder", s.holder);
+    visit("key", s.key);
+    visit("ghost", s.ghost);
+  }
   size_t size() const { return holder.size(); }
-  void reorder(const std::vector<size_t>& order);
+  void reorder(const std::vector<size_t>& order) { permute_fields(*this, order); }
   /// Every particle this rank's own, in a whole cavity.
   void own_all(size_t n, int rank);
 };

@@ -105,12 +105,9 @@ class ExplicitSolver final : public RunView {
   /// A run over ranks that splits its cavities anew: this rank now holds `share`'s cavities, whose
   /// state is `part` (parallel/state_partition.h). Throws RunError as restore_state does.
   void take_cavities(RankShare share, const SolverState& part, const SlabPlacement& placement = {});
-  /// The split cavities' ghosts refreshed on this rank each step, and the particles it sends for
-  /// others' (0 without split cavities).
-  size_t ghosts() const { return slabs_.ghosts(); }
   /// The particles this rank owns (its ghosts aside).
   size_t own_particles() const { return index_of_node_.size(); }
-  size_t ghosts_sent() const { return slabs_.sent_per_step(); }
+  /// The cavities split over ranks: their ghosts, what this rank sends, the slabs' balance.
   const CavitySlabs& slabs() const { return slabs_; }
   /// The neighbour-list entries (pairs and walls) of each cavity this rank holds; 0 for the others.
   std::vector<long long> entries_per_cavity() const;
